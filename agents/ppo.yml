@@ -1,7 +1,11 @@
 # PPO hyperparameters of the agents in agents/ (rl-zoo style: floatenv train ENV_ID --config agents/ppo.yml)
 # n_timesteps: bounded by the CPU budget of the run (2 shared cores), not tuned for the best result
+# env_kwargs: every training episode starts from the best-fixed setting (agents/<Env>/best_fixed.json,
+#   resolved into the agent's config.yml; evaluation starts there too) and 10 % of the episodes are
+#   still water without wind from the nominal design, so that the agent learns to leave a platform
+#   at rest alone (floatenv/envs/base.py)
 floatenv/SparBallast-v0:
-  n_timesteps: 30000
+  n_timesteps: 60000
   policy: MlpPolicy
   n_envs: 2
   n_steps: 256
@@ -16,8 +20,11 @@ floatenv/SparBallast-v0:
   max_grad_norm: 0.5
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
+  env_kwargs:
+    start_state: best-fixed
+    calm_fraction: 0.1
 floatenv/SparTension-v0:
-  n_timesteps: 30000
+  n_timesteps: 60000
   policy: MlpPolicy
   n_envs: 2
   n_steps: 256
@@ -32,8 +39,11 @@ floatenv/SparTension-v0:
   max_grad_norm: 0.5
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
+  env_kwargs:
+    start_state: best-fixed
+    calm_fraction: 0.1
 floatenv/SemiBallast-v0:
-  n_timesteps: 80000  # 10 000, then resumed to the 40 000- and 80 000-step checkpoints (agents/SemiBallast/training.json)
+  n_timesteps: 200000
   policy: MlpPolicy
   n_envs: 2
   n_steps: 256
@@ -48,8 +58,11 @@ floatenv/SemiBallast-v0:
   max_grad_norm: 0.5
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
+  env_kwargs:
+    start_state: best-fixed
+    calm_fraction: 0.1
 floatenv/SemiTension-v0:
-  n_timesteps: 10000
+  n_timesteps: 60000
   policy: MlpPolicy
   n_envs: 2
   n_steps: 256
@@ -64,3 +77,6 @@ floatenv/SemiTension-v0:
   max_grad_norm: 0.5
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
+  env_kwargs:
+    start_state: best-fixed
+    calm_fraction: 0.1

@@ -11,6 +11,12 @@ The output directory then holds ``policy.zip`` (loadable by ``stable_baselines3.
 Environment copy i is seeded with ``seed + i`` (``VecEnv.seed``); its later episodes draw their
 seeds below ``EVAL_SEED_BASE`` (:mod:`floatenv.envs.base`), so evaluation episodes
 (``EVAL_SEED_BASE + seed + k``) are never trained on.
+
+``env_kwargs: {start_state: best-fixed}`` in the config starts every training episode from the
+saved best-fixed setting (``agents/<Env>/best_fixed.json``, optimised first if missing); the
+resolved state is written into ``config.yml`` and stored with the policy, and
+:func:`evaluate` starts the evaluation episodes from it too, so the agent adapts around the
+best static design and is compared with it from the same start.
 """
 
 from __future__ import annotations
@@ -155,8 +161,10 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     params.update(overrides or {})
     params["n_envs"] = int(n_envs)
     params["n_timesteps"] = int(timesteps)
-    kwargs = dict(params.get("env_kwargs") or {})
+    kwargs = dict(_literal(params.get("env_kwargs")) or {})
     kwargs.update(env_kwargs or {})
+    if isinstance(kwargs.get("start_state"), str):
+        kwargs["start_state"] = resolve_start_state(env_id, kwargs)
     if kwargs:
         params["env_kwargs"] = kwargs
     (out / CONFIG_FILE).write_text(yaml.safe_dump({env_id: _plain(params)}, sort_keys=False))
@@ -206,6 +214,25 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
                "tensorboard": tb}
     (out / "training.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary
+
+
+def resolve_start_state(env_id: str, env_kwargs: dict) -> list[float]:
+    """``start_state: "best-fixed"`` → the saved (or newly optimised) best-fixed actuator
+    state of ``env_id`` for the model of ``env_kwargs``."""
+    import gymnasium as gym
+
+    from floatenv.control.baselines import load_or_optimise_fixed
+
+    name = env_kwargs["start_state"]
+    if name != "best-fixed":
+        raise ValueError(f"env_kwargs.start_state must be a list of actuator values or "
+                         f"'best-fixed', got {name!r}")
+    others = {k: v for k, v in env_kwargs.items() if k not in ("start_state", "calm_fraction")}
+    env = gym.make(env_id, **others).unwrapped
+    try:
+        return [float(x) for x in load_or_optimise_fixed(env, env_id)["actuator_state"]]
+    finally:
+        env.close()
 
 
 def _one_thread() -> None:
@@ -294,6 +321,15 @@ class LoadedPolicy:
                 self.norm = pickle.load(fh)
             self.norm.training = False
         self.path = path
+        #: the actuator state its training episodes started from (None: the nominal design)
+        self.start_state = (getattr(self.model, "floatenv_env_kwargs", None) or {}).get(
+            "start_state")
+
+    def start_episodes_as_trained(self, env, env_kwargs: dict | None = None) -> None:
+        """Let ``env``'s episodes start from the policy's training start state, unless
+        ``env_kwargs`` set one."""
+        if self.start_state is not None and "start_state" not in (env_kwargs or {}):
+            env.set_start_state(self.start_state)
 
     def __call__(self, obs, info=None) -> np.ndarray:
         x = self.norm.normalize_obs(obs) if self.norm is not None else obs
@@ -313,6 +349,7 @@ def evaluate(env_id: str, policy: str | Path, episodes: int, seed: int,
     env = gym.make(env_id, **(env_kwargs or {})).unwrapped
     try:
         act = LoadedPolicy(policy, env_id, env)
+        act.start_episodes_as_trained(env, env_kwargs)
         records = []
         for k, s in enumerate(seeds):
             records.append(run_episode(env, act, s))
@@ -320,7 +357,10 @@ def evaluate(env_id: str, policy: str | Path, episodes: int, seed: int,
                 progress(k + 1, len(seeds))
     finally:
         env.close()
-    return summarise(env_id, str(act.path), seed, records)
+    out = summarise(env_id, str(act.path), seed, records)
+    start = env.start_state
+    out["start_state"] = None if start is None else start.tolist()
+    return out
 
 
 def evaluate_baseline(env_id: str, kind: str, episodes: int, seed: int,
@@ -347,6 +387,9 @@ def evaluate_baseline(env_id: str, kind: str, episodes: int, seed: int,
     finally:
         env.close()
     out = summarise(env_id, kind, seed, records)
+    if kind == "feedback":
+        start = baseline.start_state
+        out["start_state"] = None if start is None else start.tolist()
     if kind in ("best-fixed", "oracle-static"):
         out["best_fixed"] = {k: v for k, v in baseline.fixed_record().items() if k != "how"}
     return out

@@ -127,3 +127,15 @@ def test_evaluation_seeds_and_confidence_interval():
     for key in ("env_id", "policy", "episodes", "seed", "cost_mean", "cost_ci95",
                 "heave_rms_m", "pitch_rms_rad", "energy_J", "per_episode"):
         assert key in out
+
+
+def test_feedback_starts_from_the_saved_best_fixed_setting(tmp_path):
+    env = make("floatenv/SparBallast-v0", episode_seconds=1.0)
+    path = tmp_path / "fixed.json"
+    assert make_baseline("feedback", env, "floatenv/SparBallast-v0", path).options(0) is None
+    path.write_text(json.dumps({"env_id": "floatenv/SparBallast-v0", "model": env.scenario.model,
+                                "actuator_state": [0.4, -0.4]}))
+    fb = make_baseline("feedback", env, "floatenv/SparBallast-v0", path)
+    assert np.allclose(fb.options(0)["actuator_state"], [0.4, -0.4])
+    fb.run(EVAL_SEED_BASE)
+    assert env.actuators.fills()[0] >= 0.7 - 1e-9  # started at fill 0.7, trims water down

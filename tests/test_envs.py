@@ -328,3 +328,63 @@ def test_bench_env_reports_ratio_to_hopper():
     for key in ("env_steps_per_s", "reference_steps_per_s", "ratio"):
         assert out[key] > 0
     assert out["ratio"] == pytest.approx(out["env_steps_per_s"] / out["reference_steps_per_s"])
+
+
+def test_filtered_inclination_follows_the_steady_heel():
+    """Observation entries 12–13: roll and pitch low-pass filtered (τ = 2 mean Tp = 2 s at
+    1:100) / θ_ref — under a steady wind in still water they settle on the heel itself."""
+    env = make("floatenv/SparBallast-v0", scenario=fast_scenario(episode_seconds=20.0,
+                                                                 ramp_seconds=1.0)).unwrapped
+    obs, _ = env.reset(seed=0, options={"sea_state": {"hs": 0.0, "wind": 0.8, "heading": 0.0}})
+    pitches, filtered = [], []
+    for _ in range(env.n_steps - 1):
+        obs, _, _, _, info = env.step(np.zeros(1, np.float32))
+        pitches.append(info["motions"][4])
+        filtered.append(obs[13] * env.scenario.tilt_ref)
+    half = len(pitches) // 2
+    pitch = float(np.mean(pitches[half:]))  # the heel (the 1:100 spar still rocks about it)
+    assert pitch > 0.005
+    assert np.mean(filtered[half:]) == pytest.approx(pitch, rel=0.1)
+    # the rocking at the 1:100 pitch period (≈ 5 s, ωτ ≈ 2.5) is damped by 1/√(1 + ω²τ²) ≈ 0.37
+    assert np.std(filtered[half:]) < 0.5 * np.std(pitches[half:])
+    assert abs(obs[12]) < 0.05 * abs(obs[13])
+    assert obs[-5 - 3] == pytest.approx(1.0)  # cos(heading 0): before the 2 fills + 1 line
+
+
+def test_start_state_is_every_episode_start_unless_options_say_otherwise():
+    env = make("floatenv/SemiBallast-v0", start_state=[0.1, -0.1, -0.1, 0.1]).unwrapped
+    _, info = env.reset(seed=3)
+    assert np.allclose(2 * np.array(info["actuators"]["fills"]) - 1, [0.1, -0.1, -0.1, 0.1])
+    _, info = env.reset(seed=3, options={"actuator_state": [0.0, 0.0, 0.0, 0.0]})
+    assert np.allclose(info["actuators"]["fills"], 0.5)
+    env.set_start_state(None)
+    _, info = env.reset(seed=3)
+    assert np.allclose(info["actuators"]["fills"], 0.5)
+    with pytest.raises(ValueError, match="total ballast volume"):
+        env.set_start_state([0.5, 0.5, 0.5, 0.5])
+    with pytest.raises(ValueError, match="tank fills"):
+        make("floatenv/SemiBallast-v0", start_state=[0.0, 0.0])
+
+
+def test_calm_episodes_start_at_rest_and_leave_the_others_unchanged():
+    plain = make("floatenv/SparTension-v0").unwrapped
+    calm = make("floatenv/SparTension-v0", calm_fraction=0.5,
+                start_state=[0.2, 0.2, 0.2, 0.2]).unwrapped
+    kinds = set()
+    for seed in range(12):
+        _, info = calm.reset(seed=seed)
+        sea = info["sea_state"]
+        if sea["hs"] == 0.0:
+            assert sea["wind"] == 0.0
+            assert np.allclose(calm.actuators.observation(calm)[:4], 0.0)  # nominal design
+            kinds.add("calm")
+        else:
+            _, ref = plain.reset(seed=seed)
+            assert sea == ref["sea_state"]
+            kinds.add("sea")
+    assert kinds == {"calm", "sea"}
+    _, info = calm.reset(seed=0, options={"sea_state": {"hs": 0.03, "tp": 1.0}})
+    assert info["sea_state"]["hs"] == 0.03  # a given sea state is never replaced
+    for bad in (-0.1, 1.5, "half"):
+        with pytest.raises(ValueError, match="calm_fraction"):
+            make("floatenv/SparTension-v0", calm_fraction=bad)

@@ -110,3 +110,34 @@ def test_trained_agents_still_water_episode():
         assert out["terminated"] is None
         assert out["max_tilt_rad"] < 0.1 and out["max_heave_m"] < 1.0
     assert found
+
+
+def test_start_state_travels_with_the_policy_into_evaluation(tmp_path):
+    """A policy trained from a start state (here given; ``"best-fixed"`` resolves to the
+    saved record) is evaluated from that start, and the record says so."""
+    start = [0.5, -0.5]
+    out = tmp_path / "start"
+    train("floatenv/SparBallast-v0", 64, 1, out, seed=2,
+          env_kwargs={"scenario": FAST, "start_state": start, "calm_fraction": 0.2},
+          progress_bar=False, checkpoint_every=64, overrides=TINY, log=lambda m: None)
+    config = load_config(out / "config.yml", "floatenv/SparBallast-v0")
+    assert config["env_kwargs"]["start_state"] == start
+    result = evaluate("floatenv/SparBallast-v0", out / "policy.zip", 1, 0,
+                      env_kwargs={"scenario": FAST})
+    assert result["start_state"] == start
+
+
+def test_best_fixed_start_state_is_resolved_from_the_saved_record(tmp_path, monkeypatch):
+    from floatenv.control import baselines
+    from floatenv.training import resolve_start_state
+
+    monkeypatch.setattr(baselines, "AGENTS_DIR", tmp_path)
+    path = tmp_path / "SparBallast" / "best_fixed_spar_heaveplate.json"
+    path.parent.mkdir()
+    path.write_text(json.dumps({"env_id": "floatenv/SparBallast-v0",
+                                "model": "spar_heaveplate", "actuator_state": [0.3, -0.3]}))
+    state = resolve_start_state("floatenv/SparBallast-v0",
+                                {"scenario": FAST, "start_state": "best-fixed"})
+    assert state == [0.3, -0.3]
+    with pytest.raises(ValueError, match="start_state"):
+        resolve_start_state("floatenv/SparBallast-v0", {"scenario": FAST, "start_state": "max"})

@@ -8,7 +8,12 @@
   settings, every trial and the training seeds.  θ is 1-D for ballast (water moved along the
   mean wave/wind heading, or down for vertical tanks) and 2-D for winches (common pay-out and
   differential pay-out along the heading); see ``static_state`` of the actuator systems.
-* ``feedback`` — classical control on the measured motions.  Ballast: trim control — the pumps
+* ``feedback`` — classical control on the measured motions, starting (as the PPO agents in
+  ``agents/`` do) from the saved best-fixed setting when there is one for the model, else from
+  the nominal design: the static baselines get their setting at no cost at reset, so a
+  controller that had to pump or winch there first would be compared unfairly (the spar's
+  single pump needs ≈ 640 s to move the best-fixed water, longer than an episode).
+  Ballast: trim control — the pumps
   move water against the low-pass filtered inclination (τ = 20 s), which integrates the heel
   away (vertical tanks: water goes down while the platform is inclined).  Winches: PD on the
   inclination through differential line length: v_i = −v_max clip(k_p s_i·θ_f/θ_ref +
@@ -115,17 +120,31 @@ def agent_dir(env_id: str) -> Path:
     return AGENTS_DIR / env_id.split("/")[-1].rsplit("-v", 1)[0]
 
 
-def fixed_path(env_id: str) -> Path:
+def fixed_path(env_id: str, env=None) -> Path:
+    """``agents/<Env>/best_fixed.json`` for the environment's default model;
+    ``best_fixed_<model>.json`` beside it for another model (never overwrites the former)."""
+    default = getattr(type(env), "default_scenario", None) if env is not None else None
+    if default is not None and env.scenario.model != default.model:
+        return agent_dir(env_id) / f"best_fixed_{env.scenario.model}.json"
     return agent_dir(env_id) / "best_fixed.json"
 
 
-def load_or_optimise_fixed(env, env_id: str, path: Path | None = None, log=None) -> dict:
-    """The saved best-fixed record of ``env_id`` for this model, or optimise and save it."""
-    path = Path(path) if path else fixed_path(env_id)
+def load_fixed(env, env_id: str, path: Path | None = None) -> dict | None:
+    """The saved best-fixed record of ``env_id`` for this env's model, or None."""
+    path = Path(path) if path else fixed_path(env_id, env)
     if path.exists():
         record = json.loads(path.read_text())
         if record.get("model") == env.scenario.model and record.get("env_id") == env_id:
             return record
+    return None
+
+
+def load_or_optimise_fixed(env, env_id: str, path: Path | None = None, log=None) -> dict:
+    """The saved best-fixed record of ``env_id`` for this model, or optimise and save it."""
+    path = Path(path) if path else fixed_path(env_id, env)
+    record = load_fixed(env, env_id, path)
+    if record is not None:
+        return record
     record = optimise_fixed(env, env_id, log=log)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(record, indent=2) + "\n")
@@ -250,10 +269,16 @@ class Feedback(Baseline):
     name = "feedback"
     tau = 20.0  # s, low-pass filter of the inclination
 
-    def __init__(self, env, kp: float = 0.5, kd: float = 0.2) -> None:
+    def __init__(self, env, kp: float = 0.5, kd: float = 0.2, start_state=None) -> None:
         super().__init__(env)
         self.kp, self.kd = kp, kd
         self.filtered = np.zeros(2)
+        self.start_state = None if start_state is None else np.asarray(start_state, float)
+
+    def options(self, seed: int) -> dict | None:
+        if self.start_state is None:
+            return None
+        return {"actuator_state": self.start_state}
 
     def reset(self, obs, info) -> None:
         self.filtered = self.env.sim.motions()[3:5].copy()
@@ -310,7 +335,8 @@ def make_baseline(kind: str, env, env_id: str, path: Path | None = None,
     if kind == "best-fixed":
         return BestFixed(env, env_id, path, log)
     if kind == "feedback":
-        return Feedback(env)
+        record = load_fixed(env, env_id, path)
+        return Feedback(env, start_state=record["actuator_state"] if record else None)
     if kind == "oracle-static":
         return OracleStatic(env, env_id, path, log=log)
     raise ValueError(f"--kind must be one of {', '.join(BASELINES)}, got {kind!r}")

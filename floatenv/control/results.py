@@ -82,7 +82,10 @@ def table(agents: Path) -> str:
              "(`floatenv/envs/base.py`); brackets: 95 % confidence interval of the mean over "
              "episodes (Student t).  Heave, pitch: RMS about the still-water equilibrium "
              "(the mean offset from the wind load included); energy: actuator electrical "
-             "energy per episode.  Regenerate: `agents/reproduce.sh`.", ""]
+             "energy per episode.  Passive is the nominal design; best-fixed and oracle-static "
+             "hold their static setting from the start; feedback and PPO start every episode "
+             "from the best-fixed setting and adapt from there (agents/README.md).  "
+             "Regenerate: `agents/reproduce.sh`.", ""]
     findings = agents / "FINDINGS.md"
     if findings.exists():
         lines += findings.read_text().rstrip().splitlines() + [""]

@@ -21,12 +21,22 @@ starts from a developed sea.
 
 Observation (float32, clipped to ±20), all scaled to order one: the six motions at the CG
 (heave, surge, sway / h_ref; angles / θ_ref) and their velocities (/ the same scales × ω_ref,
-ω_ref = 2π / mean Tp); a wave probe at the origin — the last 8 elevations over two control
-steps / Hs_max (with ``preview``, also the next 8, as a wave radar would give); the current
-Hs / Hs_max, Tp / Tp_max and wind load / wind_max (a sea-state estimate as from a wave buoy
-and the turbine or wind sensors); the actuator state (tank fills 2f − 1, or line pay-out /
-travel) and every line's tension / breaking load.  Actions: [−1, 1] per pump or winch, mapped
-to a flow rate or a line speed.
+ω_ref = 2π / mean Tp); roll and pitch low-pass filtered (first order, τ = 2 mean Tp = 20 s
+at full scale, / θ_ref: the
+steady heel under the waves, as a ballast control system's inclinometers are filtered); a
+wave probe at the origin — the last 8 elevations over two control steps / Hs_max (with
+``preview``, also the next 8, as a wave radar would give); the current Hs / Hs_max,
+Tp / Tp_max, wind load / wind_max and the heading's cos and sin (a sea-state estimate as
+from a wave buoy and the turbine or wind sensors); the actuator state (tank fills 2f − 1, or
+line pay-out / travel) and every line's tension / breaking load.  Actions: [−1, 1] per pump
+or winch, mapped to a flow rate or a line speed.
+
+Start: every episode starts from ``start_state`` (an actuator state, e.g. the best-fixed
+setting the agents in ``agents/`` start from; None: the nominal design) unless the reset
+options give one.  ``calm_fraction`` (training only) makes that share of the episodes still
+water without wind, starting from the nominal design, so that an agent also learns to leave
+a platform at rest alone; the choice comes from its own generator, so the other episodes are
+the same as with ``calm_fraction = 0``.
 
 Seeds: ``reset(seed=s)`` makes episode ``s`` (its environment drawn from
 ``default_rng(s)``); a reset without a seed draws the next episode seed from the environment's
@@ -54,6 +64,9 @@ EVAL_SEED_BASE = 1_000_000_000
 #: limit, divergence), so that ending an episode never pays
 TERMINAL_COST_PER_STEP = 10.0
 OBS_CLIP = 20.0
+#: time constant of the filtered inclination in the observation, in mean peak periods of the
+#: scenario's range (20 s at full scale: Tp 6–14 s)
+TILT_FILTER_PERIODS = 2.0
 OPTION_KEYS = ("sea_state", "actuator_state", "drift")
 SEA_KEYS = ("hs", "tp", "gamma", "heading", "wind")
 
@@ -180,6 +193,10 @@ class PlatformEnv(gym.Env):
         drift: let Hs and the wind drift linearly within each episode.
         preview: add a wave-elevation preview (8 future samples at the probe) to the
             observation, as from a wave radar.
+        start_state: actuator state every episode starts from (tank fills 2f − 1 or line
+            pay-outs, as ``options["actuator_state"]``); None: the nominal design.
+        calm_fraction: share of still-water, no-wind episodes (from the nominal design) among
+            those whose sea state is not given, in [0, 1] (training; see the module docstring).
         render_mode: ``None`` or ``"rgb_array"``; ``width``/``height`` the image size [px].
     """
 
@@ -190,6 +207,7 @@ class PlatformEnv(gym.Env):
 
     def __init__(self, model: str | None = None, model_params: dict | None = None,
                  scenario: Scenario | None = None, drift: bool = False, preview: bool = False,
+                 start_state=None, calm_fraction: float = 0.0,
                  render_mode: str | None = None, width: int = 480, height: int = 270) -> None:
         from floatenv.models import build
         from floatenv.simulation import Simulation
@@ -215,11 +233,23 @@ class PlatformEnv(gym.Env):
         self.warmup_steps = int(round(sc.warmup_seconds / self.dt))
         self._after_step = [m for m in self.sim.force_models if hasattr(m, "after_step")]
         self.actuators = self._make_actuators()
-        n_obs = 12 + self.probe_samples * (2 if self.preview else 1) + 3 \
+        n_obs = 14 + self.probe_samples * (2 if self.preview else 1) + 5 \
             + self.actuators.n_obs
         self.observation_space = gym.spaces.Box(-OBS_CLIP, OBS_CLIP, (n_obs,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (self.actuators.n_actions,), np.float32)
         self._pinned: dict[str, float] | None = None
+        self._start_state = None
+        self.set_start_state(start_state)
+        try:
+            calm = float(calm_fraction)
+        except (TypeError, ValueError):
+            calm = math.nan
+        if not 0.0 <= calm <= 1.0:
+            raise ValueError(f"calm_fraction must be in [0, 1], got {calm_fraction!r}")
+        self.calm_fraction = calm
+        self._tilt_filtered = np.zeros(2)
+        tau = TILT_FILTER_PERIODS * float(np.mean(sc.ranges.tp))
+        self._tilt_alpha = min(self.dt / tau, 1.0)
         self._renderer = None
         self._frame_hook = None
         self.episode: EpisodeSea | None = None
@@ -287,6 +317,28 @@ class PlatformEnv(gym.Env):
         ep = self.episode
         return ep.wind + (ep.wind_end - ep.wind) * self._fraction()
 
+    @property
+    def start_state(self) -> np.ndarray | None:
+        """The actuator state episodes start from (None: the nominal design)."""
+        return None if self._start_state is None else self._start_state.copy()
+
+    def set_start_state(self, state=None) -> None:
+        """The actuator state the following episodes start from (None: the nominal design);
+        checked now (ValueError names the allowed shape and range), usable through
+        ``VecEnv.env_method``."""
+        if state is None:
+            self._start_state = None
+            return
+        self.actuators.reset(self, state)  # validates (and is redone at every reset)
+        self._start_state = np.asarray(state, float).copy()
+
+    def _calm(self) -> bool:
+        """Whether this episode is a calm one (own generator: the sea draws do not shift)."""
+        if self.calm_fraction <= 0.0:
+            return False
+        return bool(np.random.default_rng([self.episode_seed, 7]).uniform()
+                    < self.calm_fraction)
+
     # ------------------------------------------------------------------------- Gym API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -307,14 +359,19 @@ class PlatformEnv(gym.Env):
         else:
             self.episode_seed = int(self.np_random.integers(0, EVAL_SEED_BASE))
         rng = np.random.default_rng(self.episode_seed)
+        start = options.get("actuator_state", self._start_state)
+        if not given and self._calm():
+            given = {"hs": 0.0, "wind": 0.0}
+            start = options.get("actuator_state")
         self.episode = self._draw_episode(rng, given)
         self._t = 0
         self._last_hs = self.episode.hs
         self.sim.set_sea(self._sea(self.episode.hs))
         # actuators first: the model's mass and line lengths must be this episode's before
         # Simulation.reset runs mj_forward (its qacc feeds the first step's added-mass term)
-        self.actuators.reset(self, options.get("actuator_state"))
+        self.actuators.reset(self, start)
         self.sim.reset()
+        self._tilt_filtered = np.zeros(2)
         self._wind_arm()
         self._energy_total = 0.0
         self._sum_sq = np.zeros(3)  # heave², pitch², tilt² integrals over the episode
@@ -436,6 +493,7 @@ class PlatformEnv(gym.Env):
         for force_model in self._after_step:
             force_model.after_step(sim.model, sim.data)
         m = sim.motions()
+        self._tilt_filtered += self._tilt_alpha * (m[3:5] - self._tilt_filtered)
         if not (np.all(np.isfinite(m)) and np.all(np.isfinite(sim.data.qvel))):
             raise SimulationDiverged(f"non-finite state at t = {sim.data.time:.3f} s")
         if np.abs(m[:3]).max() > sim.max_excursion:
@@ -482,9 +540,11 @@ class PlatformEnv(gym.Env):
         k = self.probe_samples
         probe = self._probe[: 2 * k if self.preview else k] / hs_ref
         wind_ref = max(r.wind[1], 1.0)
+        heading = self.episode.heading
         estimate = [self.current_hs() / hs_ref, self.episode.tp / r.tp[1],
-                    self.current_wind() / wind_ref]
-        obs = np.concatenate([m / scale, v / (scale * self._omega_ref), probe, estimate,
+                    self.current_wind() / wind_ref, math.cos(heading), math.sin(heading)]
+        obs = np.concatenate([m / scale, v / (scale * self._omega_ref),
+                              self._tilt_filtered / sc.tilt_ref, probe, estimate,
                               self.actuators.observation(self)])
         return np.clip(np.nan_to_num(obs, nan=0.0), -OBS_CLIP, OBS_CLIP).astype(np.float32)
 
