@@ -417,6 +417,7 @@ def cmd_train(args: argparse.Namespace) -> int:
                         config=args.config, resume=args.resume, env_kwargs=_env_kwargs(args),
                         progress_bar=not args.no_progress,
                         checkpoint_every=args.checkpoint_every,
+                        validation_episodes=args.validation_episodes,
                         log=lambda m: print(m, file=sys.stderr))
     if args.json:
         _emit_json(summary)
@@ -736,6 +737,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint-every", type=int, default=10000, metavar="N",
                    help="checkpoint interval [timesteps] (default 10000)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--validation-episodes", type=int, default=10, metavar="N",
+                   help="after training, evaluate every checkpoint on N validation episodes "
+                        "beside passive, best-fixed and feedback (validation_curve.png; "
+                        "default 10, 0: skip)")
     _add_json(p)
     p.set_defaults(func=cmd_train)
 

@@ -6,7 +6,12 @@ logs (``tb/``), checkpoints with their normalisation statistics (``checkpoints/`
 the newest checkpoint, a progress bar, and hyperparameters from an rl-zoo-style YAML
 (``config.yml``: ``{ENV_ID: {n_timesteps, policy, n_envs, n_steps, ..., policy_kwargs}}``).
 The output directory then holds ``policy.zip`` (loadable by ``stable_baselines3.PPO.load``),
-``vecnormalize.pkl``, ``config.yml``, ``monitor.csv`` and ``training_curve.png``.
+``vecnormalize.pkl``, ``config.yml``, ``monitor.csv``, ``training_curve.png`` and the
+validation curve ``validation_curve.{json,png}``: every checkpoint evaluated on the same
+validation episodes (seeds ``EVAL_SEED_BASE + VALIDATION_SEED + k``: outside the training
+range and away from the reported evaluation episodes of ``--seed 0``) beside passive,
+best-fixed and feedback on those episodes — the episode-to-episode spread of the sea and wind
+hides any learning in the raw training curve.
 
 Environment copy i is seeded with ``seed + i`` (``VecEnv.seed``); its later episodes draw their
 seeds below ``EVAL_SEED_BASE`` (:mod:`floatenv.envs.base`), so evaluation episodes
@@ -52,6 +57,8 @@ DEFAULT_HYPERPARAMS: dict[str, Any] = {
     # small initial exploration noise (σ ≈ 0.37): random actuation costs energy
     "policy_kwargs": "dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)",
 }
+#: validation episodes are evaluation_seeds(VALIDATION_SEED, n)
+VALIDATION_SEED = 500_000_000
 POLICY_FILE = "policy.zip"
 VECNORM_FILE = "vecnormalize.pkl"
 CONFIG_FILE = "config.yml"
@@ -132,21 +139,14 @@ def _check_train_args(env_id: str, timesteps: int, n_envs: int, seed: int) -> No
 
 def latest_checkpoint(out: Path) -> tuple[Path, Path, int] | None:
     """Newest ``checkpoints/ppo_<N>_steps.zip`` with its VecNormalize file, or None."""
-    best = None
-    for path in (out / "checkpoints").glob("ppo_*_steps.zip"):
-        match = re.fullmatch(r"ppo_(\d+)_steps\.zip", path.name)
-        if match:
-            n = int(match.group(1))
-            stats = out / "checkpoints" / f"ppo_vecnormalize_{n}_steps.pkl"
-            if stats.exists() and (best is None or n > best[2]):
-                best = (path, stats, n)
-    return best
+    found = _checkpoints(Path(out))
+    return found[-1] if found else None
 
 
 def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int = 0,
           config: str | Path | None = None, resume: bool = False, env_kwargs: dict | None = None,
           progress_bar: bool = True, checkpoint_every: int = 10_000,
-          overrides: dict | None = None, log=print) -> dict:
+          overrides: dict | None = None, validation_episodes: int = 10, log=print) -> dict:
     """Train PPO; returns a summary (paths, timesteps, seconds). See the module docstring."""
     import yaml
     from stable_baselines3 import PPO
@@ -154,6 +154,9 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     _check_train_args(env_id, timesteps, n_envs, seed)
+    if not (isinstance(validation_episodes, (int, np.integer)) and validation_episodes >= 0):
+        raise ValueError(f"--validation-episodes must be an integer ≥ 0, got "
+                         f"{validation_episodes!r}")
     _one_thread()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -207,6 +210,8 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
         venv.close()
     seconds = time.time() - start
     curve = plot_training_curve(out, env_id)
+    if validation_episodes > 0:
+        validation_curve(out, env_id, validation_episodes, kwargs, log=log)
     summary = {"env_id": env_id, "policy": str(out / POLICY_FILE),
                "vecnormalize": str(out / VECNORM_FILE), "config": str(out / CONFIG_FILE),
                "timesteps": int(model.num_timesteps), "n_envs": n_envs, "seed": seed,
@@ -287,11 +292,91 @@ def plot_training_curve(out: Path, env_id: str) -> Path | None:
     return png
 
 
+def validation_curve(out: str | Path, env_id: str, episodes: int = 10,
+                     env_kwargs: dict | None = None, log=print) -> dict:
+    """Evaluate every checkpoint of ``out`` and the final policy on ``episodes`` validation
+    episodes, with passive, best-fixed and feedback on the same episodes; writes
+    ``validation_curve.json`` and ``validation_curve.png`` (mean cost per control step).
+    ``env_kwargs``: those of the training (default: stored with the final policy)."""
+    import gymnasium as gym
+
+    from floatenv.control.baselines import load_fixed, make_baseline
+    from floatenv.control.episodes import evaluation_seeds, run_episode
+
+    out = Path(out)
+    seeds = evaluation_seeds(VALIDATION_SEED, episodes)
+    points = [(n, path, stats) for path, stats, n in _checkpoints(out)]
+    if (out / POLICY_FILE).exists():
+        points.append((-1, out / POLICY_FILE, out / VECNORM_FILE))
+    if env_kwargs is None and (out / POLICY_FILE).exists():
+        from stable_baselines3 import PPO
+
+        env_kwargs = getattr(PPO.load(str(out / POLICY_FILE), device="cpu"),
+                             "floatenv_env_kwargs", None)
+    kwargs = {k: v for k, v in (env_kwargs or {}).items() if k != "calm_fraction"}
+    env = gym.make(env_id, **kwargs).unwrapped
+    record: dict[str, Any] = {"env_id": env_id, "seeds": seeds, "policy": [], "reference": {}}
+    try:
+        # best-fixed only from a saved record (never optimised here)
+        kinds = ["passive", "feedback"] + (["best-fixed"] if load_fixed(env, env_id) else [])
+        for kind in kinds:
+            baseline = make_baseline(kind, env, env_id)
+            record["reference"][kind] = float(np.mean([baseline.run(s)["cost"]
+                                                       for s in seeds]))
+        for n, path, stats in points:
+            act = LoadedPolicy(path, env_id, env, stats=stats)
+            model_steps = int(act.model.num_timesteps) if n < 0 else n
+            cost = float(np.mean([run_episode(env, act, s)["cost"] for s in seeds]))
+            record["policy"].append({"timesteps": model_steps, "cost": cost,
+                                     "file": path.name})
+            log(f"validation curve {env_id}: {model_steps} steps, cost {cost:.4g}")
+    finally:
+        env.close()
+    record["policy"].sort(key=lambda r: r["timesteps"])
+    (out / "validation_curve.json").write_text(json.dumps(record, indent=2) + "\n")
+    _plot_validation(out, record)
+    return record
+
+
+def _checkpoints(out: Path) -> list[tuple[Path, Path, int]]:
+    found = []
+    for path in (out / "checkpoints").glob("ppo_*_steps.zip"):
+        match = re.fullmatch(r"ppo_(\d+)_steps\.zip", path.name)
+        stats = out / "checkpoints" / f"ppo_vecnormalize_{match.group(1)}_steps.pkl" \
+            if match else None
+        if stats is not None and stats.exists():
+            found.append((path, stats, int(match.group(1))))
+    return sorted(found, key=lambda c: c[2])
+
+
+def _plot_validation(out: Path, record: dict) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    steps = [r["timesteps"] for r in record["policy"]]
+    ax.plot(steps, [r["cost"] for r in record["policy"]], "o-", label="PPO checkpoints")
+    styles = {"passive": ":", "best-fixed": "--", "feedback": "-."}
+    for kind, cost in record["reference"].items():
+        ax.axhline(cost, ls=styles.get(kind, "-"), color="0.4" if kind != "best-fixed"
+                   else "C3", label=kind)
+    ax.set_xlabel("timesteps (control steps)")
+    ax.set_ylabel("mean cost per step [-]")
+    ax.set_title(f"{record['env_id']}: {len(record['seeds'])} validation episodes")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "validation_curve.png", dpi=110)
+    plt.close(fig)
+
+
 # ------------------------------------------------------------------------------ evaluation
 class LoadedPolicy:
     """A trained policy with its observation normalisation, checked against ``env_id``."""
 
-    def __init__(self, path: str | Path, env_id: str, env) -> None:
+    def __init__(self, path: str | Path, env_id: str, env, stats: Path | None = None) -> None:
         from stable_baselines3 import PPO
 
         _one_thread()
@@ -314,7 +399,7 @@ class LoadedPolicy:
             raise ValueError(f"--policy {path}: observation/action shapes {space.shape}/"
                              f"{self.model.action_space.shape} do not match {env_id}'s "
                              f"{env.observation_space.shape}/{env.action_space.shape}")
-        stats = path.with_name(VECNORM_FILE)
+        stats = Path(stats) if stats is not None else path.with_name(VECNORM_FILE)
         self.norm = None
         if stats.exists():
             with open(stats, "rb") as fh:

@@ -31,6 +31,7 @@ def make(env_id: str, **changes):
 
 def test_passive_is_the_idle_nominal_design():
     env = make("floatenv/SemiBallast-v0")
+    env.set_start_state([0.1, -0.1, -0.1, 0.1])  # an agent's start does not apply to passive
     result = Passive(env).run(EVAL_SEED_BASE)
     assert result["energy_J"] == 0.0
     assert np.allclose(env.actuators.fills(), [t.fill for t in env.actuators.design.tanks])
@@ -132,7 +133,8 @@ def test_evaluation_seeds_and_confidence_interval():
 def test_feedback_starts_from_the_saved_best_fixed_setting(tmp_path):
     env = make("floatenv/SparBallast-v0", episode_seconds=1.0)
     path = tmp_path / "fixed.json"
-    assert make_baseline("feedback", env, "floatenv/SparBallast-v0", path).options(0) is None
+    nominal = make_baseline("feedback", env, "floatenv/SparBallast-v0", path).options(0)
+    assert np.allclose(nominal["actuator_state"], 0.0)  # no record: the nominal design
     path.write_text(json.dumps({"env_id": "floatenv/SparBallast-v0", "model": env.scenario.model,
                                 "actuator_state": [0.4, -0.4]}))
     fb = make_baseline("feedback", env, "floatenv/SparBallast-v0", path)

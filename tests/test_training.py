@@ -20,7 +20,7 @@ def trained(tmp_path_factory):
     out = tmp_path_factory.mktemp("ppo")
     summary = train("floatenv/SparBallast-v0", 128, 1, out, seed=3,
                     env_kwargs={"scenario": FAST}, progress_bar=False, checkpoint_every=64,
-                    overrides=TINY, log=lambda m: None)
+                    overrides=TINY, validation_episodes=2, log=lambda m: None)
     return out, summary
 
 
@@ -28,12 +28,22 @@ def test_tiny_training_writes_everything(trained):
     out, summary = trained
     assert summary["timesteps"] == 128
     for name in ("policy.zip", "vecnormalize.pkl", "config.yml", "monitor.csv",
-                 "training_curve.png", "training.json"):
+                 "training_curve.png", "training.json", "validation_curve.json"):
         assert (out / name).exists(), name
     assert latest_checkpoint(out) is not None
     assert (out / "tb").exists()
     config = load_config(out / "config.yml", "floatenv/SparBallast-v0")
     assert config["n_steps"] == 64 and config["n_timesteps"] == 128
+
+
+def test_validation_curve_evaluates_every_checkpoint_on_the_same_episodes(trained):
+    out, _ = trained
+    curve = json.loads((out / "validation_curve.json").read_text())
+    assert [p["timesteps"] for p in curve["policy"]] == [64, 128, 128]  # 2 checkpoints + final
+    assert len(curve["seeds"]) == 2 and min(curve["seeds"]) >= 1_500_000_000
+    assert set(curve["reference"]) == {"passive", "feedback"}  # no saved best-fixed record
+    assert all(p["cost"] > 0 for p in curve["policy"])
+    assert (out / "validation_curve.png").stat().st_size > 1000
 
 
 def test_policy_loads_with_plain_sb3(trained):

@@ -172,8 +172,18 @@ class Baseline:
         return run_episode(self.env, self.act, seed, self.options(seed), self.reset)
 
 
+def nominal_state(env) -> np.ndarray:
+    """The nominal design's actuator state (explicit, so that an env's ``start_state`` does
+    not replace it)."""
+    act = env.actuators
+    return act.static_state(np.zeros(act.static_dim()), 0.0)
+
+
 class Passive(Baseline):
     name = "passive"
+
+    def options(self, seed: int) -> dict:
+        return {"actuator_state": nominal_state(self.env)}
 
 
 class BestFixed(Baseline):
@@ -239,7 +249,8 @@ class OracleStatic(Baseline):
                 trials[x] = run_episode(env, _zero(env), seed, {"actuator_state": state})
             return trials[x]["cost"] if x in trials else np.inf
 
-        nominal = self.known.get(seed) or run_episode(env, _zero(env), seed)
+        nominal = self.known.get(seed) or run_episode(env, _zero(env), seed,
+                                                      {"actuator_state": nominal_state(env)})
         x_bf = float(base[-1])
         f(x_bf)
         end = math.copysign(1.0, x_bf) if abs(x_bf) < 0.75 else 0.5 * x_bf
@@ -275,10 +286,9 @@ class Feedback(Baseline):
         self.filtered = np.zeros(2)
         self.start_state = None if start_state is None else np.asarray(start_state, float)
 
-    def options(self, seed: int) -> dict | None:
-        if self.start_state is None:
-            return None
-        return {"actuator_state": self.start_state}
+    def options(self, seed: int) -> dict:
+        start = nominal_state(self.env) if self.start_state is None else self.start_state
+        return {"actuator_state": start}
 
     def reset(self, obs, info) -> None:
         self.filtered = self.env.sim.motions()[3:5].copy()
