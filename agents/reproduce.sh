@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Rebuild everything in agents/: PPO training (sequential, 2 subprocess envs each), the four
+# Rebuild everything in agents/: PPO training (sequential; n_envs copies from ppo.yml), the four
 # baselines and the PPO evaluation on 30 held-out episodes (seed 0: episode seeds 1e9 … 1e9+29),
 # the results table agents/RESULTS.md.  Usage: agents/reproduce.sh [train|baselines|evaluate|table]
 set -euo pipefail
@@ -21,8 +21,8 @@ if [[ $step == all || $step == baselines ]]; then
 fi
 if [[ $step == all || $step == train ]]; then
   for e in $ENVS; do
-    steps=$($BIN/python -c "import yaml; print(yaml.safe_load(open('agents/ppo.yml'))['floatenv/$e-v0']['n_timesteps'])")
-    $BIN/floatenv train floatenv/$e-v0 --timesteps "$steps" --n-envs 2 --out agents/$e \
+    read -r steps envs < <($BIN/python -c "import yaml; c = yaml.safe_load(open('agents/ppo.yml'))['floatenv/$e-v0']; print(c['n_timesteps'], c['n_envs'])")
+    $BIN/floatenv train floatenv/$e-v0 --timesteps "$steps" --n-envs "$envs" --out agents/$e \
       --config agents/ppo.yml --seed 0 --no-progress --checkpoint-every 10000
   done
 fi

@@ -53,6 +53,10 @@ DEFAULT_HYPERPARAMS: dict[str, Any] = {
     "ent_coef": 0.0,
     "vf_coef": 0.5,
     "max_grad_norm": 0.5,
+    # state-dependent exploration (gSDE): noise held for sde_sample_freq steps, so that
+    # exploration moves water or line length persistently (i.i.d. noise only jitters it)
+    "use_sde": False,
+    "sde_sample_freq": -1,
     "normalize": "dict(norm_obs=True, norm_reward=True, clip_obs=10.0)",
     # small initial exploration noise (σ ≈ 0.37): random actuation costs energy
     "policy_kwargs": "dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)",
@@ -191,7 +195,8 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
         venv = VecNormalize(venv, gamma=params["gamma"], **norm)
         ppo_kwargs = {k: _literal(params[k]) for k in (
             "n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda", "learning_rate",
-            "clip_range", "ent_coef", "vf_coef", "max_grad_norm", "policy_kwargs")}
+            "clip_range", "ent_coef", "vf_coef", "max_grad_norm", "use_sde",
+            "sde_sample_freq", "policy_kwargs")}
         model = PPO(params["policy"], venv, seed=seed, device="cpu", verbose=0,
                     tensorboard_log=tb, **ppo_kwargs)
     model.floatenv_env_id = env_id
@@ -358,10 +363,10 @@ def _plot_validation(out: Path, record: dict) -> None:
     fig, ax = plt.subplots(figsize=(6, 3.5))
     steps = [r["timesteps"] for r in record["policy"]]
     ax.plot(steps, [r["cost"] for r in record["policy"]], "o-", label="PPO checkpoints")
-    styles = {"passive": ":", "best-fixed": "--", "feedback": "-."}
+    styles = {"passive": (":", "0.4"), "best-fixed": ("--", "C3"), "feedback": ("-.", "C2")}
     for kind, cost in record["reference"].items():
-        ax.axhline(cost, ls=styles.get(kind, "-"), color="0.4" if kind != "best-fixed"
-                   else "C3", label=kind)
+        ls, color = styles.get(kind, ("-", "0.6"))
+        ax.axhline(cost, ls=ls, color=color, label=kind)
     ax.set_xlabel("timesteps (control steps)")
     ax.set_ylabel("mean cost per step [-]")
     ax.set_title(f"{record['env_id']}: {len(record['seeds'])} validation episodes")

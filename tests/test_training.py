@@ -151,3 +151,17 @@ def test_best_fixed_start_state_is_resolved_from_the_saved_record(tmp_path, monk
     assert state == [0.3, -0.3]
     with pytest.raises(ValueError, match="start_state"):
         resolve_start_state("floatenv/SparBallast-v0", {"scenario": FAST, "start_state": "max"})
+
+
+def test_state_dependent_exploration_from_the_config(tmp_path):
+    from stable_baselines3 import PPO
+
+    config = tmp_path / "ppo.yml"
+    config.write_text("floatenv/SparBallast-v0:\n  use_sde: true\n  sde_sample_freq: 4\n"
+                      "  n_steps: 64\n  batch_size: 32\n  n_epochs: 1\n")
+    train("floatenv/SparBallast-v0", 64, 1, tmp_path / "sde", seed=1, config=config,
+          env_kwargs={"scenario": FAST}, progress_bar=False, validation_episodes=0,
+          log=lambda m: None)
+    model = PPO.load(str(tmp_path / "sde" / "policy.zip"), device="cpu")
+    assert model.use_sde and model.sde_sample_freq == 4
+    assert not (tmp_path / "sde" / "validation_curve.json").exists()

@@ -1,6 +1,7 @@
 """The results table of ``agents/RESULTS.md`` from the evaluation records in ``agents/``.
 
-``python -m floatenv.control.results agents > agents/RESULTS.md`` reads, per environment,
+``python -m floatenv.control.results agents > agents/RESULTS.md`` (``--readme``: the compact
+tables of the README) reads, per environment,
 ``baseline_{passive,best-fixed,feedback,oracle-static}.json`` (``floatenv baseline --json``),
 ``evaluation.json`` (``floatenv evaluate --json``) and ``still_water.json`` (written here if
 missing: one still-water, no-wind episode of the trained agent).
@@ -9,6 +10,7 @@ missing: one still-water, no-wind episode of the trained agent).
 from __future__ import annotations
 
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -20,6 +22,10 @@ ROWS = (("passive", "baseline_passive.json"), ("best-fixed", "baseline_best-fixe
 
 def _fmt(value: float, ci: list[float], digits: int = 3) -> str:
     return f"{value:.{digits}g} [{ci[0]:.{digits}g}, {ci[1]:.{digits}g}]"
+
+
+def _fixed(value: float, ci: list[float], decimals: int) -> str:
+    return f"{value:.{decimals}f} [{ci[0]:.{decimals}f}, {ci[1]:.{decimals}f}]"
 
 
 def paired(a: dict, b: dict) -> tuple[float, list[float]] | None:
@@ -74,6 +80,43 @@ def still_water(env_dir: Path, env_id: str) -> dict | None:
     return out
 
 
+def _records(env_dir: Path) -> dict[str, dict]:
+    recs = {}
+    for row, fname in ROWS:
+        path = env_dir / fname
+        if path.exists() and path.stat().st_size:  # empty: still being written
+            record = json.loads(path.read_text())
+            if "cost_mean" in record:  # "{}": a placeholder of a run in progress
+                recs[row] = record
+    return recs
+
+
+def readme_tables(agents: Path) -> str:
+    """Compact per-environment tables for the README: cost, heave RMS, pitch RMS and energy
+    with their 95 % intervals (``python -m floatenv.control.results agents --readme``)."""
+    lines = []
+    for name in ENVS:
+        recs = _records(agents / name)
+        if not recs:
+            continue
+        lines += [f"**{name}**", "", "| controller | cost | heave RMS [m] | pitch RMS [°] | "
+                  "energy [MJ] |", "|---|---|---|---|---|"]
+        for row, _ in ROWS:
+            r = recs.get(row)
+            if r is None:
+                continue
+            deg = 180.0 / math.pi
+            pitch = r["pitch_rms_rad"] * deg
+            pitch_ci = [x * deg for x in r["pitch_rms_rad_ci95"]]
+            energy_ci = [x / 1e6 for x in r["energy_J_ci95"]]
+            lines.append(f"| {row} | {_fixed(r['cost_mean'], r['cost_ci95'], 3)} | "
+                         f"{_fixed(r['heave_rms_m'], r['heave_rms_m_ci95'], 3)} | "
+                         f"{_fixed(pitch, pitch_ci, 2)} | "
+                         f"{_fixed(r['energy_J'] / 1e6, energy_ci, 1)} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
 def table(agents: Path) -> str:
     lines = ["# Results: 30 held-out episodes per environment", "",
              "Evaluation episodes use seeds 1 000 000 000 … 1 000 000 029 (`--seed 0`); "
@@ -93,13 +136,7 @@ def table(agents: Path) -> str:
     for name in ENVS:
         env_dir = agents / name
         env_id = f"floatenv/{name}-v0"
-        recs = {}
-        for row, fname in ROWS:
-            path = env_dir / fname
-            if path.exists() and path.stat().st_size:  # empty: still being written
-                record = json.loads(path.read_text())
-                if "cost_mean" in record:  # "{}": a placeholder of a run in progress
-                    recs[row] = record
+        recs = _records(env_dir)
         if not recs:
             continue
         model = ""
@@ -173,8 +210,10 @@ def table(agents: Path) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    readme = "--readme" in argv
+    argv = [a for a in argv if a != "--readme"]
     agents = Path(argv[0] if argv else "agents")
-    sys.stdout.write(table(agents))
+    sys.stdout.write(readme_tables(agents) if readme else table(agents))
     return 0
 
 
