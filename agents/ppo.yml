@@ -43,29 +43,31 @@ floatenv/SparTension-v0:
     start_state: best-fixed
     calm_fraction: 0.1
 floatenv/SemiBallast-v0:
-  n_timesteps: 200000
+  n_timesteps: 100000  # a first run with the defaults (i.i.d. exploration) stayed at best-fixed's cost from 30 000 to 90 000 steps
   policy: MlpPolicy
-  n_envs: 2
-  n_steps: 256
+  n_envs: 1
+  n_steps: 512
   batch_size: 64
   n_epochs: 10
-  gamma: 0.98
+  gamma: 0.99
   gae_lambda: 0.95
   learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
   vf_coef: 0.5
   max_grad_norm: 0.5
+  use_sde: true
+  sde_sample_freq: 16
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
-  policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
+  policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-2.0)
   env_kwargs:
     start_state: best-fixed
     calm_fraction: 0.1
 floatenv/SemiTension-v0:
-  n_timesteps: 60000
+  n_timesteps: 40000  # a second run with gSDE (use_sde, sde_sample_freq 16, gamma 0.99, log_std_init -2) was worse on the validation episodes (0.98 vs 0.74 at 40 000 steps): not kept
   policy: MlpPolicy
-  n_envs: 2
-  n_steps: 256
+  n_envs: 1
+  n_steps: 512
   batch_size: 64
   n_epochs: 10
   gamma: 0.98

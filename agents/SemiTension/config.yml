@@ -1,7 +1,7 @@
 floatenv/SemiTension-v0:
   policy: MlpPolicy
-  n_envs: 2
-  n_steps: 256
+  n_envs: 1
+  n_steps: 512
   batch_size: 64
   n_epochs: 10
   gamma: 0.98
@@ -11,6 +11,23 @@ floatenv/SemiTension-v0:
   ent_coef: 0.0
   vf_coef: 0.5
   max_grad_norm: 0.5
+  use_sde: false
+  sde_sample_freq: -1
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
-  n_timesteps: 10000
+  n_timesteps: 40000
+  env_kwargs:
+    start_state:
+    - -0.5334003535410031
+    - -0.5334003535410031
+    - -0.5334003535410031
+    - -0.17773404632803938
+    - -0.17773404632803938
+    - -0.17773404632803938
+    - -0.17773404632803938
+    - -0.17773404632803938
+    - -0.17773404632803938
+    - -0.5334003535410031
+    - -0.5334003535410031
+    - -0.5334003535410031
+    calm_fraction: 0.1
