@@ -22,10 +22,10 @@ starts from a developed sea.
 Observation (float32, clipped to ±20), all scaled to order one: the six motions at the CG
 (heave, surge, sway / h_ref; angles / θ_ref) and their velocities (/ the same scales × ω_ref,
 ω_ref = 2π / mean Tp); roll and pitch low-pass filtered (first order, τ = 2 mean Tp = 20 s
-at full scale, / θ_ref: the
-steady heel under the waves, as a ballast control system's inclinometers are filtered); a
-wave probe at the origin — the last 8 elevations over two control steps / Hs_max (with
-``preview``, also the next 8, as a wave radar would give); the current Hs / Hs_max,
+at full scale, / θ_ref: the steady heel under the waves, as a ballast control system's
+inclinometers are filtered); a wave probe at the origin — the last 8 elevations over two
+control steps / Hs_max (with ``preview``, also the next 8, as a wave radar would give); the
+current Hs / Hs_max,
 Tp / Tp_max, wind load / wind_max and the heading's cos and sin (a sea-state estimate as
 from a wave buoy and the turbine or wind sensors); the actuator state (tank fills 2f − 1, or
 line pay-out / travel) and every line's tension / breaking load.  Actions: [−1, 1] per pump
