@@ -25,11 +25,10 @@ Observation (float32, clipped to ±20), all scaled to order one: the six motions
 at full scale, / θ_ref: the steady heel under the waves, as a ballast control system's
 inclinometers are filtered); a wave probe at the origin — the last 8 elevations over two
 control steps / Hs_max (with ``preview``, also the next 8, as a wave radar would give); the
-current Hs / Hs_max,
-Tp / Tp_max, wind load / wind_max and the heading's cos and sin (a sea-state estimate as
-from a wave buoy and the turbine or wind sensors); the actuator state (tank fills 2f − 1, or
-line pay-out / travel) and every line's tension / breaking load.  Actions: [−1, 1] per pump
-or winch, mapped to a flow rate or a line speed.
+current Hs / Hs_max, Tp / Tp_max, wind load / wind_max and the heading's cos and sin (a
+sea-state estimate as from a wave buoy and the turbine or wind sensors); the actuator state
+(tank fills 2f − 1, or line pay-out / travel) and every line's tension / breaking load.
+Actions: [−1, 1] per pump or winch, mapped to a flow rate or a line speed.
 
 Start: every episode starts from ``start_state`` (an actuator state, e.g. the best-fixed
 setting the agents in ``agents/`` start from; None: the nominal design) unless the reset
