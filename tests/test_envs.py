@@ -388,3 +388,16 @@ def test_calm_episodes_start_at_rest_and_leave_the_others_unchanged():
     for bad in (-0.1, 1.5, "half"):
         with pytest.raises(ValueError, match="calm_fraction"):
             make("floatenv/SparTension-v0", calm_fraction=bad)
+
+
+def test_min_command_switches_small_commands_off():
+    env = make("floatenv/SparBallast-v0", min_command=0.1,
+               start_state=[0.0, 0.0]).unwrapped
+    env.reset(seed=5)
+    _, _, _, _, info = env.step(np.full(1, 0.05, np.float32))
+    assert info["energy_J"] == 0.0 and np.allclose(env.actuators.fills(), 0.5)
+    _, _, _, _, info = env.step(np.full(1, -0.2, np.float32))
+    assert info["energy_J"] > 0.0 and not np.allclose(env.actuators.fills(), 0.5)
+    for bad in (-0.1, 0.6, "x"):
+        with pytest.raises(ValueError, match="min_command"):
+            make("floatenv/SparBallast-v0", min_command=bad)

@@ -196,6 +196,9 @@ class PlatformEnv(gym.Env):
             pay-outs, as ``options["actuator_state"]``); None: the nominal design.
         calm_fraction: share of still-water, no-wind episodes (from the nominal design) among
             those whose sea state is not given, in [0, 1] (training; see the module docstring).
+        min_command: smallest |action| that runs a pump or winch, in [0, 0.5]; below it the
+            actuator is off (pumps have a minimum flow, winches hold on their brake), so an
+            idle policy need not output exactly zero.  Default 0 (the shipped agents).
         render_mode: ``None`` or ``"rgb_array"``; ``width``/``height`` the image size [px].
     """
 
@@ -206,7 +209,7 @@ class PlatformEnv(gym.Env):
 
     def __init__(self, model: str | None = None, model_params: dict | None = None,
                  scenario: Scenario | None = None, drift: bool = False, preview: bool = False,
-                 start_state=None, calm_fraction: float = 0.0,
+                 start_state=None, calm_fraction: float = 0.0, min_command: float = 0.0,
                  render_mode: str | None = None, width: int = 480, height: int = 270) -> None:
         from floatenv.models import build
         from floatenv.simulation import Simulation
@@ -246,6 +249,13 @@ class PlatformEnv(gym.Env):
         if not 0.0 <= calm <= 1.0:
             raise ValueError(f"calm_fraction must be in [0, 1], got {calm_fraction!r}")
         self.calm_fraction = calm
+        try:
+            floor = float(min_command)
+        except (TypeError, ValueError):
+            floor = math.nan
+        if not 0.0 <= floor <= 0.5:
+            raise ValueError(f"min_command must be in [0, 0.5], got {min_command!r}")
+        self.min_command = floor
         self._tilt_filtered = np.zeros(2)
         tau = TILT_FILTER_PERIODS * float(np.mean(sc.ranges.tp))
         self._tilt_alpha = min(self.dt / tau, 1.0)
@@ -404,6 +414,8 @@ class PlatformEnv(gym.Env):
         if np.any(np.abs(a) > 1.0 + 1e-6):
             raise ValueError(f"action must lie in [-1, 1] (the action space), got {a.tolist()}")
         a = np.clip(a, -1.0, 1.0)
+        if self.min_command > 0.0:
+            a = np.where(np.abs(a) < self.min_command, 0.0, a)
         if self.drift and self._t % 10 == 0 and self._t:
             hs = self.current_hs()
             if abs(hs - self._last_hs) > 1e-9:
