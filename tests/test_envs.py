@@ -348,7 +348,8 @@ def test_filtered_inclination_follows_the_steady_heel():
     # the rocking at the 1:100 pitch period (≈ 5 s, ωτ ≈ 2.5) is damped by 1/√(1 + ω²τ²) ≈ 0.37
     assert np.std(filtered[half:]) < 0.5 * np.std(pitches[half:])
     assert abs(obs[12]) < 0.05 * abs(obs[13])
-    assert obs[-5 - 3] == pytest.approx(1.0)  # cos(heading 0): before the 2 fills + 1 line
+    cos_heading = 12 + 2 + env.probe_samples + 3  # motions, velocities, filter, probe, Hs Tp F
+    assert obs[cos_heading] == pytest.approx(1.0)
 
 
 def test_start_state_is_every_episode_start_unless_options_say_otherwise():

@@ -178,6 +178,17 @@ def check_sea_values(values: dict[str, Any]) -> dict[str, float]:
     return out
 
 
+def _number_in(name: str, value: Any, low: float, high: float) -> float:
+    """``float(value)`` if it lies in [low, high], else a ValueError naming ``name``."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        number = math.nan
+    if not low <= number <= high:
+        raise ValueError(f"{name} must be in [{low:g}, {high:g}], got {value!r}")
+    return number
+
+
 class PlatformEnv(gym.Env):
     """Base class: a moored platform in a random sea with actuators (see the module docstring).
 
@@ -242,20 +253,8 @@ class PlatformEnv(gym.Env):
         self._pinned: dict[str, float] | None = None
         self._start_state = None
         self.set_start_state(start_state)
-        try:
-            calm = float(calm_fraction)
-        except (TypeError, ValueError):
-            calm = math.nan
-        if not 0.0 <= calm <= 1.0:
-            raise ValueError(f"calm_fraction must be in [0, 1], got {calm_fraction!r}")
-        self.calm_fraction = calm
-        try:
-            floor = float(min_command)
-        except (TypeError, ValueError):
-            floor = math.nan
-        if not 0.0 <= floor <= 0.5:
-            raise ValueError(f"min_command must be in [0, 0.5], got {min_command!r}")
-        self.min_command = floor
+        self.calm_fraction = _number_in("calm_fraction", calm_fraction, 0.0, 1.0)
+        self.min_command = _number_in("min_command", min_command, 0.0, 0.5)
         self._tilt_filtered = np.zeros(2)
         tau = TILT_FILTER_PERIODS * float(np.mean(sc.ranges.tp))
         self._tilt_alpha = min(self.dt / tau, 1.0)
