@@ -3,7 +3,9 @@
 # env_kwargs: every training episode starts from the best-fixed setting (agents/<Env>/best_fixed.json,
 #   resolved into the agent's config.yml; evaluation starts there too) and 10 % of the episodes are
 #   still water without wind from the nominal design, so that the agent learns to leave a platform
-#   at rest alone (floatenv/envs/base.py)
+#   at rest alone (floatenv/envs/base.py); min_command 0.05: a pump or winch commanded below 5 % of
+#   its rate stays off (minimum flow / brake), so that a policy mean a little off zero does not
+#   integrate into moved water or line length in still water
 floatenv/SparBallast-v0:
   n_timesteps: 60000
   policy: MlpPolicy
@@ -23,6 +25,7 @@ floatenv/SparBallast-v0:
   env_kwargs:
     start_state: best-fixed
     calm_fraction: 0.1
+    min_command: 0.05
 floatenv/SparTension-v0:
   n_timesteps: 60000
   policy: MlpPolicy
@@ -42,8 +45,9 @@ floatenv/SparTension-v0:
   env_kwargs:
     start_state: best-fixed
     calm_fraction: 0.1
+    min_command: 0.05
 floatenv/SemiBallast-v0:
-  n_timesteps: 100000  # a first run with the defaults (i.i.d. exploration) stayed at best-fixed's cost from 30 000 to 90 000 steps
+  n_timesteps: 200000  # the 100 000-step run of stop 8 was still improving on the validation episodes; a first run with the defaults (i.i.d. exploration) stayed at best-fixed's cost from 30 000 to 90 000 steps
   policy: MlpPolicy
   n_envs: 1
   n_steps: 512
@@ -63,6 +67,7 @@ floatenv/SemiBallast-v0:
   env_kwargs:
     start_state: best-fixed
     calm_fraction: 0.1
+    min_command: 0.05
 floatenv/SemiTension-v0:
   n_timesteps: 40000  # a second run with gSDE (use_sde, sde_sample_freq 16, gamma 0.99, log_std_init -2) was worse on the validation episodes (0.98 vs 0.74 at 40 000 steps): not kept
   policy: MlpPolicy
@@ -82,3 +87,4 @@ floatenv/SemiTension-v0:
   env_kwargs:
     start_state: best-fixed
     calm_fraction: 0.1
+    min_command: 0.05

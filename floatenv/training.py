@@ -411,15 +411,20 @@ class LoadedPolicy:
                 self.norm = pickle.load(fh)
             self.norm.training = False
         self.path = path
+        trained_kwargs = getattr(self.model, "floatenv_env_kwargs", None) or {}
         #: the actuator state its training episodes started from (None: the nominal design)
-        self.start_state = (getattr(self.model, "floatenv_env_kwargs", None) or {}).get(
-            "start_state")
+        self.start_state = trained_kwargs.get("start_state")
+        #: the smallest |action| that ran an actuator in training (0: every command runs it)
+        self.min_command = float(trained_kwargs.get("min_command", 0.0))
 
-    def start_episodes_as_trained(self, env, env_kwargs: dict | None = None) -> None:
-        """Let ``env``'s episodes start from the policy's training start state, unless
-        ``env_kwargs`` set one."""
-        if self.start_state is not None and "start_state" not in (env_kwargs or {}):
+    def run_episodes_as_trained(self, env, env_kwargs: dict | None = None) -> None:
+        """Give ``env`` the actuator settings the policy was trained with — start state and
+        ``min_command`` — except those that ``env_kwargs`` set."""
+        given = env_kwargs or {}
+        if self.start_state is not None and "start_state" not in given:
             env.set_start_state(self.start_state)
+        if "min_command" not in given:
+            env.set_min_command(self.min_command)
 
     def __call__(self, obs, info=None) -> np.ndarray:
         x = self.norm.normalize_obs(obs) if self.norm is not None else obs
@@ -439,7 +444,7 @@ def evaluate(env_id: str, policy: str | Path, episodes: int, seed: int,
     env = gym.make(env_id, **(env_kwargs or {})).unwrapped
     try:
         act = LoadedPolicy(policy, env_id, env)
-        act.start_episodes_as_trained(env, env_kwargs)
+        act.run_episodes_as_trained(env, env_kwargs)
         records = []
         for k, s in enumerate(seeds):
             records.append(run_episode(env, act, s))
@@ -450,6 +455,7 @@ def evaluate(env_id: str, policy: str | Path, episodes: int, seed: int,
     out = summarise(env_id, str(act.path), seed, records)
     start = env.start_state
     out["start_state"] = None if start is None else start.tolist()
+    out["min_command"] = env.min_command
     return out
 
 

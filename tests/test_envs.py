@@ -402,3 +402,6 @@ def test_min_command_switches_small_commands_off():
     for bad in (-0.1, 0.6, "x"):
         with pytest.raises(ValueError, match="min_command"):
             make("floatenv/SparBallast-v0", min_command=bad)
+        with pytest.raises(ValueError, match="min_command"):
+            env.set_min_command(bad)
+    assert env.min_command == 0.1  # a rejected value changes nothing

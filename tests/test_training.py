@@ -122,19 +122,24 @@ def test_trained_agents_still_water_episode():
     assert found
 
 
-def test_start_state_travels_with_the_policy_into_evaluation(tmp_path):
+def test_actuator_settings_travel_with_the_policy_into_evaluation(tmp_path):
     """A policy trained from a start state (here given; ``"best-fixed"`` resolves to the
-    saved record) is evaluated from that start, and the record says so."""
+    saved record) and with a ``min_command`` is evaluated with both, unless the evaluation's
+    env_kwargs set them, and the record says so."""
     start = [0.5, -0.5]
     out = tmp_path / "start"
     train("floatenv/SparBallast-v0", 64, 1, out, seed=2,
-          env_kwargs={"scenario": FAST, "start_state": start, "calm_fraction": 0.2},
+          env_kwargs={"scenario": FAST, "start_state": start, "calm_fraction": 0.2,
+                      "min_command": 0.1},
           progress_bar=False, checkpoint_every=64, overrides=TINY, log=lambda m: None)
     config = load_config(out / "config.yml", "floatenv/SparBallast-v0")
     assert config["env_kwargs"]["start_state"] == start
     result = evaluate("floatenv/SparBallast-v0", out / "policy.zip", 1, 0,
                       env_kwargs={"scenario": FAST})
-    assert result["start_state"] == start
+    assert result["start_state"] == start and result["min_command"] == 0.1
+    result = evaluate("floatenv/SparBallast-v0", out / "policy.zip", 1, 0,
+                      env_kwargs={"scenario": FAST, "min_command": 0.0})
+    assert result["min_command"] == 0.0
 
 
 def test_best_fixed_start_state_is_resolved_from_the_saved_record(tmp_path, monkeypatch):

@@ -62,6 +62,8 @@ def still_water(env_dir: Path, env_id: str) -> dict | None:
 
     env = gym.make(env_id).unwrapped
     act = LoadedPolicy(policy, env_id, env)
+    act.run_episodes_as_trained(env)
+    env.set_start_state(None)  # from the nominal design, as the calm training episodes
     peaks = {"heave": 0.0, "tilt": 0.0}
 
     def watch(obs, info):

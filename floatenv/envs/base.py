@@ -209,7 +209,8 @@ class PlatformEnv(gym.Env):
             those whose sea state is not given, in [0, 1] (training; see the module docstring).
         min_command: smallest |action| that runs a pump or winch, in [0, 0.5]; below it the
             actuator is off (pumps have a minimum flow, winches hold on their brake), so an
-            idle policy need not output exactly zero.  Default 0 (the shipped agents).
+            idle policy need not output exactly zero.  Default 0; the shipped agents are
+            trained with 0.05 (``agents/ppo.yml``), stored with the policy, and evaluated with it.
         render_mode: ``None`` or ``"rgb_array"``; ``width``/``height`` the image size [px].
     """
 
@@ -254,7 +255,7 @@ class PlatformEnv(gym.Env):
         self._start_state = None
         self.set_start_state(start_state)
         self.calm_fraction = _number_in("calm_fraction", calm_fraction, 0.0, 1.0)
-        self.min_command = _number_in("min_command", min_command, 0.0, 0.5)
+        self.set_min_command(min_command)
         self._tilt_filtered = np.zeros(2)
         tau = TILT_FILTER_PERIODS * float(np.mean(sc.ranges.tp))
         self._tilt_alpha = min(self.dt / tau, 1.0)
@@ -329,6 +330,10 @@ class PlatformEnv(gym.Env):
     def start_state(self) -> np.ndarray | None:
         """The actuator state episodes start from (None: the nominal design)."""
         return None if self._start_state is None else self._start_state.copy()
+
+    def set_min_command(self, min_command: float) -> None:
+        """Smallest |action| [-] that runs a pump or winch, in [0, 0.5] (``env_method``-usable)."""
+        self.min_command = _number_in("min_command", min_command, 0.0, 0.5)
 
     def set_start_state(self, state=None) -> None:
         """The actuator state the following episodes start from (None: the nominal design);

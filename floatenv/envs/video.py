@@ -30,7 +30,7 @@ def render_env(env_id: str, seconds: float, fps: float = 15.0, width: int = 480,
         from floatenv.training import LoadedPolicy
 
         act = LoadedPolicy(policy, env_id, base)
-        act.start_episodes_as_trained(base, env_kwargs)
+        act.run_episodes_as_trained(base, env_kwargs)
     frames: list[np.ndarray] = []
     n_frames = int(np.ceil(seconds * fps))
     every = max(1, int(round(1.0 / (fps * base.dt))))
