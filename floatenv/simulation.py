@@ -126,15 +126,28 @@ class Simulation:
                              f"≤ {shortest / steps_per_period:.4g} s")
 
     # ------------------------------------------------------------------------------ state
-    def reset(self, offsets: dict[str, float] | None = None) -> None:
+    def reset(self, offsets: dict[str, float] | None = None, settle: bool = False) -> None:
         """Back to equilibrium at t = 0, optionally displaced: ``{"heave": 0.05, "pitch": 0.1}``.
 
         Translations [m] move the motion point; rotations [rad] turn the body about it.
+        ``settle``: start from the still-water static equilibrium of the model's *current*
+        mass properties and line lengths (after moving ballast or paying out line, see
+        :func:`floatenv.analysis.linear.static_offset`) instead of the design's; the motions
+        stay relative to the design's equilibrium.
         """
+        move = None
+        if settle:  # first: the solver's probe runs the force models, which are reset next
+            from floatenv.analysis.linear import static_offset
+
+            move = static_offset(self)
         self.built.reset(self.model, self.data)
         for force_model in self.force_models:
             if hasattr(force_model, "reset"):
                 force_model.reset()
+        if move is not None and np.any(move):
+            full = np.zeros(self.model.nv)
+            full[self.hydro.dofs] = move
+            mujoco.mj_integratePos(self.model, self.data.qpos, full, 1.0)
         if offsets:
             self.displace(offsets)
         mujoco.mj_forward(self.model, self.data)

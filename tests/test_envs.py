@@ -210,8 +210,12 @@ def test_line_break_terminates_with_reason():
 
 
 def test_ballast_moves_the_cg_and_mujoco_uses_it():
-    """Water moved 5 cm sideways heels the spar as much as the equivalent applied moment
-    M g Δx_G: MuJoCo picks the new CoM up, and the total mass is unchanged."""
+    """Water moved 5 cm sideways heels the semi as much as the equivalent applied moment
+    M g Δx_G does statically, K⁻¹ (M g Δx_G e_pitch) of the design's linear stiffness: MuJoCo
+    picks the new CoM up, the total mass is unchanged, and the episode starts at that
+    equilibrium and stays there."""
+    from floatenv.analysis.linear import linearise
+
     env = make("floatenv/SemiBallast-v0", scenario=fast_scenario(ramp_seconds=0.0)).unwrapped
     act = env.actuators
     mass0 = float(env.sim.model.body_mass[env.sim.body_id])
@@ -226,19 +230,20 @@ def test_ballast_moves_the_cg_and_mujoco_uses_it():
     dx = com[0] - com0[0]
     expected_dx = np.sum(1025.0 * (act.volumes - act.nominal) * act.axis[:, 0]) / mass
     assert dx == pytest.approx(expected_dx, rel=1e-9) and dx > 0
-    env.sim.data.qvel[:] = 0
-    for _ in range(8000):
-        env.sim.step(1)
+    heel_start = env.sim.motions()[4]
+    env.sim.step(2000)
     heel_ballast = env.sim.motions()[4]
-    # the same heel from an applied moment on the nominal design
-    env.reset(seed=0, options={"sea_state": {"hs": 0.0, "wind": 0.0}})
-    moment = mass * 9.81 * dx
-    for _ in range(8000):
-        env.sim.data.xfrc_applied[b, 3:] = (0.0, moment, 0.0)
-        env.sim.step(1)
-    heel_moment = env.sim.motions()[4]
+    # the static heel of the same moment on the nominal design (linear, about its equilibrium)
+    env.actuators.reset(env, None)
+    linear = linearise(env.sim)
+    moment = np.zeros(6)
+    moment[4] = mass * 9.81 * dx
+    # least squares: the development model has no yaw stiffness
+    dq = np.linalg.lstsq(linear.stiffness, moment[linear.axes], rcond=None)[0]
+    heel_moment = float((linear.transform @ dq)[4])
     assert heel_ballast > 0.002
-    assert heel_ballast == pytest.approx(heel_moment, rel=0.03)
+    assert heel_ballast == pytest.approx(heel_moment, rel=0.02)
+    assert heel_ballast == pytest.approx(heel_start, abs=1e-3 * heel_start)
 
 
 def test_inertia_of_moved_water_is_consistent():

@@ -135,6 +135,51 @@ def linearise(sim, step: float = 1e-5) -> LinearSystem:
     return LinearSystem(mass, damping, stiffness, transform, np.asarray(hydro.axes))
 
 
+def static_offset(sim, step: float = 1e-5, tolerance: float = 1e-9,
+                  iterations: int = 20) -> np.ndarray:
+    """DOF displacement from the model's reset pose to the still-water, no-wind static
+    equilibrium of its *current* mass properties and line lengths (moved ballast, paid-out
+    lines), in the joint's coordinates (free joint: origin translation [m], world axes;
+    rotation [rad], body axes); zeros when the reset pose is already in equilibrium.
+
+    Newton iterations f(q) = 0 on the generalised force f = qfrc_passive − qfrc_bias of the
+    same force model the time domain integrates (gravity, nonlinear hydrostatics, mooring),
+    with the stiffness K = −∂f/∂q of the reset pose by central differences (least squares, for
+    DOFs without stiffness); the iteration
+    stops when the step is below ``tolerance`` (m or rad).  ValueError if it does not.
+    """
+    hydro = sim.hydro
+    sea, ramp = hydro.sea, hydro.ramp_time
+    hydro.set_sea(SeaState.still(sim.built.depth))
+    hydro.ramp_time = 0.0
+    probe = _Probe(sim)
+    try:
+        n = len(probe.dofs)
+        stiffness = np.zeros((n, n))
+        for j in range(n):
+            e = np.zeros(n)
+            e[j] = step
+            stiffness[:, j] = -(probe.force(dq=e) - probe.force(dq=-e)) / (2 * step)
+        dq = np.zeros(n)
+        for _ in range(iterations):
+            probe.data.qacc[:] = 0.0  # no added-mass reaction: a static balance
+            force = probe.force(dq)
+            # least squares: a DOF without stiffness (no mooring in yaw) and without force
+            # stays where it is
+            move = np.linalg.lstsq(stiffness, force, rcond=None)[0]
+            if np.max(np.abs(move)) < tolerance:
+                return dq
+            dq = dq + move
+    finally:
+        probe.close()
+        hydro.set_sea(sea)
+        hydro.ramp_time = ramp
+    raise ValueError(f"{sim.built.name}: no static equilibrium within {iterations} Newton "
+                     f"steps of the reset pose (last step {np.abs(move).max():.3g} m or rad, "
+                     f"force {np.abs(force).max():.3g} N or N m): mass properties or line "
+                     f"lengths out of the model's range")
+
+
 def excitation(sim, omega: float, heading: float = 0.0) -> np.ndarray:
     """Complex wave force amplitude on the DOFs per metre of wave amplitude [N/m, N·m/m]."""
     hydro = sim.hydro

@@ -32,7 +32,11 @@ Actions: [−1, 1] per pump or winch, mapped to a flow rate or a line speed.
 
 Start: every episode starts from ``start_state`` (an actuator state, e.g. the best-fixed
 setting the agents in ``agents/`` start from; None: the nominal design) unless the reset
-options give one.  ``calm_fraction`` (training only) makes that share of the episodes still
+options give one; the physics then starts at that state's still-water static equilibrium
+(heel, trim, offset: :func:`floatenv.analysis.linear.static_offset`), not at the design's pose,
+from which moved ballast or line would release a lightly damped free oscillation (a semi's
+pitch swinging ±1.2° through the episode) that a controller could be rewarded for damping.
+``calm_fraction`` (training only) makes that share of the episodes still
 water without wind, starting from the nominal design, so that an agent also learns to leave
 a platform at rest alone; the choice comes from its own generator, so the other episodes are
 the same as with ``calm_fraction = 0``.
@@ -383,7 +387,9 @@ class PlatformEnv(gym.Env):
         # actuators first: the model's mass and line lengths must be this episode's before
         # Simulation.reset runs mj_forward (its qacc feeds the first step's added-mass term)
         self.actuators.reset(self, start)
-        self.sim.reset()
+        # a moved start (ballast, line lengths) starts at its own static equilibrium: from the
+        # design's pose it would release a free oscillation that the warm-up does not damp
+        self.sim.reset(settle=start is not None)
         self._tilt_filtered = np.zeros(2)
         self._wind_arm()
         self._energy_total = 0.0
