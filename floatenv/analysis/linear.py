@@ -21,6 +21,8 @@ elevation at the origin.  Motions are transformed to the model's motion point (t
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import mujoco
@@ -101,14 +103,27 @@ class _Probe:
         callback.unregister(self.data)
 
 
-def linearise(sim, step: float = 1e-5) -> LinearSystem:
-    """Linear M, B, K of ``sim`` about its equilibrium (still water, any current ignored)."""
+@contextmanager
+def _still_water_probe(sim) -> Iterator[_Probe]:
+    """A :class:`_Probe` of ``sim`` in still water without the start-up ramp; ``sim``'s sea
+    and ramp are restored afterwards."""
     hydro = sim.hydro
     sea, ramp = hydro.sea, hydro.ramp_time
     hydro.set_sea(SeaState.still(sim.built.depth))
     hydro.ramp_time = 0.0
     probe = _Probe(sim)
     try:
+        yield probe
+    finally:
+        probe.close()
+        hydro.set_sea(sea)
+        hydro.ramp_time = ramp
+
+
+def linearise(sim, step: float = 1e-5) -> LinearSystem:
+    """Linear M, B, K of ``sim`` about its equilibrium (still water, any current ignored)."""
+    hydro = sim.hydro
+    with _still_water_probe(sim) as probe:
         m, d = probe.model, probe.data
         sim.built.reset(m, d)
         mujoco.mj_forward(m, d)
@@ -128,10 +143,6 @@ def linearise(sim, step: float = 1e-5) -> LinearSystem:
             stiffness[:, j] = -(probe.force(dq=e) - probe.force(dq=-e)) / (2 * step)
             damping[:, j] = -(probe.force(qvel=e) - probe.force(qvel=-e)) / (2 * step)
         transform = _motion_transform(sim)
-    finally:
-        probe.close()
-        hydro.set_sea(sea)
-        hydro.ramp_time = ramp
     return LinearSystem(mass, damping, stiffness, transform, np.asarray(hydro.axes))
 
 
@@ -145,15 +156,10 @@ def static_offset(sim, step: float = 1e-5, tolerance: float = 1e-9,
     Newton iterations f(q) = 0 on the generalised force f = qfrc_passive − qfrc_bias of the
     same force model the time domain integrates (gravity, nonlinear hydrostatics, mooring),
     with the stiffness K = −∂f/∂q of the reset pose by central differences (least squares, for
-    DOFs without stiffness); the iteration
-    stops when the step is below ``tolerance`` (m or rad).  ValueError if it does not.
+    DOFs without stiffness); the iteration stops when the step is below ``tolerance`` (m or
+    rad).  ValueError if it does not.
     """
-    hydro = sim.hydro
-    sea, ramp = hydro.sea, hydro.ramp_time
-    hydro.set_sea(SeaState.still(sim.built.depth))
-    hydro.ramp_time = 0.0
-    probe = _Probe(sim)
-    try:
+    with _still_water_probe(sim) as probe:
         n = len(probe.dofs)
         stiffness = np.zeros((n, n))
         for j in range(n):
@@ -170,10 +176,6 @@ def static_offset(sim, step: float = 1e-5, tolerance: float = 1e-9,
             if np.max(np.abs(move)) < tolerance:
                 return dq
             dq = dq + move
-    finally:
-        probe.close()
-        hydro.set_sea(sea)
-        hydro.ramp_time = ramp
     raise ValueError(f"{sim.built.name}: no static equilibrium within {iterations} Newton "
                      f"steps of the reset pose (last step {np.abs(move).max():.3g} m or rad, "
                      f"force {np.abs(force).max():.3g} N or N m): mass properties or line "
