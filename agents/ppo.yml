@@ -47,7 +47,7 @@ floatenv/SparTension-v0:
     calm_fraction: 0.1
     min_command: 0.05
 floatenv/SemiBallast-v0:
-  n_timesteps: 200000  # the 100 000-step run of stop 8 was still improving on the validation episodes; a first run with the defaults (i.i.d. exploration) stayed at best-fixed's cost from 30 000 to 90 000 steps
+  n_timesteps: 110000  # the shipped policy is the 110 000-step checkpoint of a run declared for 200 000 steps and stopped for session time (validation cost flat from 30 000 steps: agents/SemiBallast/validation_curve.png); an earlier run with i.i.d. exploration stayed at best-fixed's cost from 30 000 to 90 000 steps
   policy: MlpPolicy
   n_envs: 1
   n_steps: 512
@@ -69,7 +69,7 @@ floatenv/SemiBallast-v0:
     calm_fraction: 0.1
     min_command: 0.05
 floatenv/SemiTension-v0:
-  n_timesteps: 40000  # a second run with gSDE (use_sde, sde_sample_freq 16, gamma 0.99, log_std_init -2) was worse on the validation episodes (0.98 vs 0.74 at 40 000 steps): not kept
+  n_timesteps: 40000  # earlier (before the equilibrium start) a second run with gSDE (use_sde, sde_sample_freq 16, gamma 0.99, log_std_init -2) was worse on the validation episodes (0.98 vs 0.74 at 40 000 steps): not kept
   policy: MlpPolicy
   n_envs: 1
   n_steps: 512

@@ -11,6 +11,8 @@ floatenv/SparBallast-v0:
   ent_coef: 0.0
   vf_coef: 0.5
   max_grad_norm: 0.5
+  use_sde: false
+  sde_sample_freq: -1
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
   n_timesteps: 60000
@@ -19,3 +21,4 @@ floatenv/SparBallast-v0:
     - 0.9574275274955835
     - -0.9574275274955837
     calm_fraction: 0.1
+    min_command: 0.05

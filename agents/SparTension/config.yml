@@ -11,12 +11,15 @@ floatenv/SparTension-v0:
   ent_coef: 0.0
   vf_coef: 0.5
   max_grad_norm: 0.5
+  use_sde: false
+  sde_sample_freq: -1
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
   n_timesteps: 60000
   env_kwargs:
     start_state:
-    - 0.9374405094849501
-    - -0.5237008030598429
-    - -0.5237008030598433
+    - 0.9541157552879709
+    - -0.5070255572568221
+    - -0.5070255572568225
     calm_fraction: 0.1
+    min_command: 0.05

@@ -125,11 +125,13 @@ def table(agents: Path) -> str:
              "training episodes are drawn below 1e9, so none of them was trained on.  Cost: "
              "mean per control step of (heave/1 m)² + (inclination/2°)² + energy/10 MJ "
              "(`floatenv/envs/base.py`); brackets: 95 % confidence interval of the mean over "
-             "episodes (Student t).  Heave, pitch: RMS about the still-water equilibrium "
-             "(the mean offset from the wind load included); energy: actuator electrical "
-             "energy per episode.  Passive is the nominal design; best-fixed and oracle-static "
-             "hold their static setting from the start; feedback and PPO start every episode "
-             "from the best-fixed setting and adapt from there (agents/README.md).  "
+             "episodes (Student t).  Heave, pitch: RMS about the nominal design's still-water "
+             "equilibrium (a static setting's own heel or sinkage and the mean offset from the "
+             "wind load included); energy: actuator electrical energy per episode.  Passive "
+             "is the nominal design; best-fixed and oracle-static hold their static setting "
+             "from the start; feedback and PPO start every episode from the best-fixed setting "
+             "and adapt from there; every episode starts at its start setting's still-water "
+             "equilibrium (agents/README.md).  "
              "Regenerate: `agents/reproduce.sh`.", ""]
     findings = agents / "FINDINGS.md"
     if findings.exists():
