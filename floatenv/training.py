@@ -21,7 +21,8 @@ seeds below ``EVAL_SEED_BASE`` (:mod:`floatenv.envs.base`), so evaluation episod
 saved best-fixed setting (``agents/<Env>/best_fixed.json``, optimised first if missing); the
 resolved state is written into ``config.yml`` and stored with the policy, and
 :func:`evaluate` starts the evaluation episodes from it too, so the agent adapts around the
-best static design and is compared with it from the same start.
+best static design and is compared with it from the same start.  ``min_command`` (the
+actuators' dead band) travels with the policy the same way.
 """
 
 from __future__ import annotations
@@ -302,7 +303,9 @@ def validation_curve(out: str | Path, env_id: str, episodes: int = 10,
     """Evaluate every checkpoint of ``out`` and the final policy on ``episodes`` validation
     episodes, with passive, best-fixed and feedback on the same episodes; writes
     ``validation_curve.json`` and ``validation_curve.png`` (mean cost per control step).
-    ``env_kwargs``: those of the training (default: stored with the final policy)."""
+    ``env_kwargs``: those of the training (default: stored with the final policy); the
+    references run in that environment too (its ``min_command`` included, unlike the held-out
+    baseline records of ``floatenv baseline``)."""
     import gymnasium as gym
 
     from floatenv.control.baselines import load_fixed, make_baseline
