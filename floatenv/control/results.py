@@ -45,8 +45,9 @@ def paired(a: dict, b: dict) -> tuple[float, list[float]] | None:
 
 
 def still_water(env_dir: Path, env_id: str) -> dict | None:
-    """Still water, no wind, trained agent: the largest heave [m], inclination [rad] and the
-    actuator energy [J] of one episode (a trained agent should leave the platform at rest)."""
+    """Still water, no wind, trained agent: the largest heave [m], inclination [rad], the
+    actuator energy [J] of one episode and the median |action| of each pump or winch (a
+    trained agent should leave the platform at rest)."""
     path = env_dir / "still_water.json"
     if path.exists():
         return json.loads(path.read_text())
@@ -65,19 +66,23 @@ def still_water(env_dir: Path, env_id: str) -> dict | None:
     act.run_episodes_as_trained(env)
     env.set_start_state(None)  # from the nominal design, as the calm training episodes
     peaks = {"heave": 0.0, "tilt": 0.0}
+    actions = []
 
     def watch(obs, info):
         m = env.sim.motions()
         peaks["heave"] = max(peaks["heave"], abs(float(m[2])))
         peaks["tilt"] = max(peaks["tilt"], float(np.hypot(m[3], m[4])))
-        return act(obs, info)
+        actions.append(act(obs, info))
+        return actions[-1]
 
     ep = run_episode(env, watch, EVAL_SEED_BASE,
                      {"sea_state": {"hs": 0.0, "wind": 0.0}})
     env.close()
     out = {"env_id": env_id, "max_heave_m": peaks["heave"], "max_tilt_rad": peaks["tilt"],
            "energy_J": ep["energy_J"], "heave_rms_m": ep["heave_rms_m"],
-           "tilt_rms_rad": ep["tilt_rms_rad"], "cost": ep["cost"], "terminated": ep["terminated"]}
+           "tilt_rms_rad": ep["tilt_rms_rad"], "cost": ep["cost"], "terminated": ep["terminated"],
+           "median_abs_action": [round(float(a), 3)
+                                 for a in np.median(np.abs(actions), axis=0)]}
     path.write_text(json.dumps(out, indent=2) + "\n")
     return out
 
@@ -196,7 +201,8 @@ def table(agents: Path) -> str:
         if sw:
             lines += [f"Still water, no wind, trained agent: largest heave "
                       f"{sw['max_heave_m']:.3g} m, largest inclination {sw['max_tilt_rad']:.3g} "
-                      f"rad, actuator energy {sw['energy_J']:.3g} J.", ""]
+                      f"rad, actuator energy {sw['energy_J']:.3g} J, median |action| per "
+                      f"actuator {sw.get('median_abs_action', 'not recorded')}.", ""]
     bench = agents / "bench.json"
     if bench.exists():
         data = json.loads(bench.read_text())
