@@ -112,9 +112,8 @@ def readme_tables(agents: Path) -> str:
             r = recs.get(row)
             if r is None:
                 continue
-            deg = 180.0 / math.pi
-            pitch = r["pitch_rms_rad"] * deg
-            pitch_ci = [x * deg for x in r["pitch_rms_rad_ci95"]]
+            pitch = math.degrees(r["pitch_rms_rad"])
+            pitch_ci = [math.degrees(x) for x in r["pitch_rms_rad_ci95"]]
             energy_ci = [x / 1e6 for x in r["energy_J_ci95"]]
             lines.append(f"| {row} | {_fixed(r['cost_mean'], r['cost_ci95'], 3)} | "
                          f"{_fixed(r['heave_rms_m'], r['heave_rms_m_ci95'], 3)} | "

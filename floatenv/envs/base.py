@@ -36,10 +36,10 @@ options give one; the physics then starts at that state's still-water static equ
 (heel, trim, offset: :func:`floatenv.analysis.linear.static_offset`), not at the design's pose,
 from which moved ballast or line would release a lightly damped free oscillation (a semi's
 pitch swinging ±1.2° through the episode) that a controller could be rewarded for damping.
-``calm_fraction`` (training only) makes that share of the episodes still
-water without wind, starting from the nominal design, so that an agent also learns to leave
-a platform at rest alone; the choice comes from its own generator, so the other episodes are
-the same as with ``calm_fraction = 0``.
+``calm_fraction`` (training only) makes that share of the episodes still water without wind,
+starting from the nominal design, so that an agent also learns to leave a platform at rest
+alone; the choice comes from its own generator, so the other episodes are the same as with
+``calm_fraction = 0``.
 
 Seeds: ``reset(seed=s)`` makes episode ``s`` (its environment drawn from
 ``default_rng(s)``); a reset without a seed draws the next episode seed from the environment's
