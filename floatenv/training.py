@@ -22,7 +22,11 @@ saved best-fixed setting (``agents/<Env>/best_fixed.json``, optimised first if m
 resolved state is written into ``config.yml`` and stored with the policy, and
 :func:`evaluate` starts the evaluation episodes from it too, so the agent adapts around the
 best static design and is compared with it from the same start.  ``min_command`` (the
-actuators' dead band) travels with the policy the same way.
+actuators' dead band) travels with the policy the same way.  ``enable_switch: true`` trains
+a policy with one more action channel that runs or holds all actuators
+(:mod:`floatenv.envs.switch`); it is stored with the policy, and :class:`LoadedPolicy` maps its
+actions back to the environment's.  ``calm_fraction`` and ``calm_weight`` shape the training
+episodes only (``TRAINING_ONLY``): validation and evaluation never use them.
 """
 
 from __future__ import annotations
@@ -39,6 +43,7 @@ import numpy as np
 
 from floatenv.envs import check_env_id
 from floatenv.envs.base import EVAL_SEED_BASE
+from floatenv.envs.switch import switched
 
 #: default PPO hyperparameters (rl-zoo style keys)
 DEFAULT_HYPERPARAMS: dict[str, Any] = {
@@ -61,12 +66,17 @@ DEFAULT_HYPERPARAMS: dict[str, Any] = {
     "normalize": "dict(norm_obs=True, norm_reward=True, clip_obs=10.0)",
     # small initial exploration noise (σ ≈ 0.37): random actuation costs energy
     "policy_kwargs": "dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)",
+    # floatenv's own: one more action channel that runs or holds all actuators
+    # (floatenv.envs.switch), so that a policy can be exactly idle
+    "enable_switch": False,
 }
 #: validation episodes are evaluation_seeds(VALIDATION_SEED, n)
 VALIDATION_SEED = 500_000_000
 POLICY_FILE = "policy.zip"
 VECNORM_FILE = "vecnormalize.pkl"
 CONFIG_FILE = "config.yml"
+#: env_kwargs that shape the training episodes only; validation and evaluation leave them out
+TRAINING_ONLY = ("calm_fraction", "calm_weight")
 
 
 def _literal(value: Any) -> Any:
@@ -110,22 +120,26 @@ def _plain(value: Any) -> Any:
     return value
 
 
-def _make_env(env_id: str, rank: int, env_kwargs: dict):
+def _make_env(env_id: str, rank: int, env_kwargs: dict, enable_switch: bool = False):
     def init():
         import gymnasium as gym
 
         import floatenv  # noqa: F401  (registers the ids in a fresh worker process)
+        from floatenv.envs.switch import EnableSwitch
 
-        return gym.make(env_id, **env_kwargs)
+        env = gym.make(env_id, **env_kwargs)
+        return EnableSwitch(env) if enable_switch else env
 
     return init
 
 
-def make_vec_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict | None = None):
-    """``n_envs`` seeded copies: ``SubprocVecEnv`` for n_envs > 1, else ``DummyVecEnv``."""
+def make_vec_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict | None = None,
+                 enable_switch: bool = False):
+    """``n_envs`` seeded copies: ``SubprocVecEnv`` for n_envs > 1, else ``DummyVecEnv``;
+    ``enable_switch``: each wrapped in :class:`floatenv.envs.switch.EnableSwitch`."""
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
-    fns = [_make_env(env_id, i, dict(env_kwargs or {})) for i in range(n_envs)]
+    fns = [_make_env(env_id, i, dict(env_kwargs or {}), enable_switch) for i in range(n_envs)]
     venv = SubprocVecEnv(fns) if n_envs > 1 else DummyVecEnv(fns)
     venv.seed(seed)
     return venv
@@ -177,7 +191,8 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
         params["env_kwargs"] = kwargs
     (out / CONFIG_FILE).write_text(yaml.safe_dump({env_id: _plain(params)}, sort_keys=False))
 
-    venv = VecMonitor(make_vec_env(env_id, n_envs, seed, kwargs),
+    switch = bool(params["enable_switch"])
+    venv = VecMonitor(make_vec_env(env_id, n_envs, seed, kwargs, switch),
                       filename=str(out / "monitor.csv"))
     norm = dict(_literal(params["normalize"]))
     start = time.time()
@@ -202,6 +217,7 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
                     tensorboard_log=tb, **ppo_kwargs)
     model.floatenv_env_id = env_id
     model.floatenv_env_kwargs = kwargs
+    model.floatenv_enable_switch = switch
     remaining = int(timesteps) - done
     callback = CheckpointCallback(save_freq=max(checkpoint_every // n_envs, 1),
                                   save_path=str(out / "checkpoints"), name_prefix="ppo",
@@ -238,7 +254,7 @@ def resolve_start_state(env_id: str, env_kwargs: dict) -> list[float]:
     if name != "best-fixed":
         raise ValueError(f"env_kwargs.start_state must be a list of actuator values or "
                          f"'best-fixed', got {name!r}")
-    others = {k: v for k, v in env_kwargs.items() if k not in ("start_state", "calm_fraction")}
+    others = {k: v for k, v in env_kwargs.items() if k not in ("start_state", *TRAINING_ONLY)}
     env = gym.make(env_id, **others).unwrapped
     try:
         return [float(x) for x in load_or_optimise_fixed(env, env_id)["actuator_state"]]
@@ -321,7 +337,7 @@ def validation_curve(out: str | Path, env_id: str, episodes: int = 10,
 
         env_kwargs = getattr(PPO.load(str(out / POLICY_FILE), device="cpu"),
                              "floatenv_env_kwargs", None)
-    kwargs = {k: v for k, v in (env_kwargs or {}).items() if k != "calm_fraction"}
+    kwargs = {k: v for k, v in (env_kwargs or {}).items() if k not in TRAINING_ONLY}
     env = gym.make(env_id, **kwargs).unwrapped
     record: dict[str, Any] = {"env_id": env_id, "seeds": seeds, "policy": [], "reference": {}}
     try:
@@ -401,12 +417,15 @@ class LoadedPolicy:
         trained = getattr(self.model, "floatenv_env_id", None)
         if trained is not None and trained != env_id:
             raise ValueError(f"--policy {path} was trained on {trained}, not on {env_id}")
+        #: whether the policy's last action channel runs or holds the actuators
+        self.enable_switch = bool(getattr(self.model, "floatenv_enable_switch", False))
         space = self.model.observation_space
+        actions = (env.action_space.shape[0] + self.enable_switch,)
         if space.shape != env.observation_space.shape \
-                or self.model.action_space.shape != env.action_space.shape:
+                or self.model.action_space.shape != actions:
             raise ValueError(f"--policy {path}: observation/action shapes {space.shape}/"
                              f"{self.model.action_space.shape} do not match {env_id}'s "
-                             f"{env.observation_space.shape}/{env.action_space.shape}")
+                             f"{env.observation_space.shape}/{actions}")
         stats = Path(stats) if stats is not None else path.with_name(VECNORM_FILE)
         self.norm = None
         if stats.exists():
@@ -414,6 +433,7 @@ class LoadedPolicy:
                 self.norm = pickle.load(fh)
             self.norm.training = False
         self.path = path
+        self.enabled = True
         trained_kwargs = getattr(self.model, "floatenv_env_kwargs", None) or {}
         #: the actuator state its training episodes started from (None: the nominal design)
         self.start_state = trained_kwargs.get("start_state")
@@ -430,9 +450,15 @@ class LoadedPolicy:
             env.set_min_command(self.min_command)
 
     def __call__(self, obs, info=None) -> np.ndarray:
+        """The environment's action for ``obs`` (deterministic); with an enable switch,
+        ``self.enabled`` says whether it ran the actuators."""
         x = self.norm.normalize_obs(obs) if self.norm is not None else obs
         action, _ = self.model.predict(x, deterministic=True)
-        return np.clip(action, -1.0, 1.0).astype(np.float32)
+        action = np.clip(action, -1.0, 1.0).astype(np.float32)
+        if not self.enable_switch:
+            return action
+        self.enabled = bool(action[-1] > 0.0)
+        return switched(action)
 
 
 def evaluate(env_id: str, policy: str | Path, episodes: int, seed: int,
@@ -459,6 +485,7 @@ def evaluate(env_id: str, policy: str | Path, episodes: int, seed: int,
     start = env.start_state
     out["start_state"] = None if start is None else start.tolist()
     out["min_command"] = env.min_command
+    out["enable_switch"] = act.enable_switch
     return out
 
 

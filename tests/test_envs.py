@@ -396,6 +396,24 @@ def test_calm_episodes_start_at_rest_and_leave_the_others_unchanged():
             make("floatenv/SparTension-v0", calm_fraction=bad)
 
 
+def test_calm_weight_scales_only_the_reward_of_calm_episodes():
+    """The weight multiplies the reward of the calm training episodes; info keeps the physical
+    cost terms, and episodes with waves are untouched."""
+    env = make("floatenv/SparTension-v0", calm_fraction=1.0, calm_weight=5.0).unwrapped
+    action = np.full(env.action_space.shape, 0.5, np.float32)
+    env.reset(seed=0)
+    _, reward, _, _, info = env.step(action)
+    cost = info["cost_heave"] + info["cost_tilt"] + info["cost_energy"]
+    assert cost > 0.0 and reward == pytest.approx(-5.0 * cost, rel=1e-12)
+    env.reset(seed=0, options={"sea_state": {"hs": 2.0, "tp": 9.0}})  # not calm: weight 1
+    _, reward, _, _, info = env.step(action)
+    assert reward == pytest.approx(-(info["cost_heave"] + info["cost_tilt"]
+                                     + info["cost_energy"]), rel=1e-12)
+    for bad in (0.5, float("nan"), 2000.0):
+        with pytest.raises(ValueError, match="calm_weight"):
+            make("floatenv/SparTension-v0", calm_weight=bad)
+
+
 def test_min_command_switches_small_commands_off():
     env = make("floatenv/SparBallast-v0", min_command=0.1,
                start_state=[0.0, 0.0]).unwrapped

@@ -5,11 +5,14 @@ from __future__ import annotations
 import json
 from dataclasses import replace
 
+import gymnasium as gym
+import numpy as np
 import pytest
 
 import floatenv  # noqa: F401
+from floatenv.envs.base import EVAL_SEED_BASE
 from floatenv.envs.scenarios import SPAR_HEAVEPLATE
-from floatenv.training import evaluate, latest_checkpoint, load_config, train
+from floatenv.training import LoadedPolicy, evaluate, latest_checkpoint, load_config, train
 
 FAST = replace(SPAR_HEAVEPLATE, warmup_seconds=0.5, episode_seconds=4.0)
 TINY = {"n_steps": 64, "batch_size": 32, "n_epochs": 2}
@@ -170,3 +173,42 @@ def test_state_dependent_exploration_from_the_config(tmp_path):
     model = PPO.load(str(tmp_path / "sde" / "policy.zip"), device="cpu")
     assert model.use_sde and model.sde_sample_freq == 4
     assert not (tmp_path / "sde" / "validation_curve.json").exists()
+
+
+def test_enable_switch_trains_and_holds_the_actuators_when_off(tmp_path):
+    """``enable_switch`` adds one action channel in training; the loaded policy maps its
+    actions back to the environment's, all zero while the channel is ≤ 0."""
+    out = tmp_path / "switch"
+    train("floatenv/SparBallast-v0", 64, 1, out, seed=1, env_kwargs={"scenario": FAST},
+          progress_bar=False, checkpoint_every=64, overrides={**TINY, "enable_switch": True},
+          validation_episodes=0, log=lambda m: None)
+    from stable_baselines3 import PPO
+
+    model = PPO.load(str(out / "policy.zip"), device="cpu")
+    assert model.action_space.shape == (2,) and model.floatenv_enable_switch
+    env = gym.make("floatenv/SparBallast-v0", scenario=FAST).unwrapped
+    act = LoadedPolicy(out / "policy.zip", "floatenv/SparBallast-v0", env)
+    obs, _ = env.reset(seed=EVAL_SEED_BASE)
+    a = act(obs)
+    assert a.shape == env.action_space.shape
+    assert act.enabled or np.all(a == 0.0)
+    result = evaluate("floatenv/SparBallast-v0", out / "policy.zip", 1, 0,
+                      env_kwargs={"scenario": FAST})
+    assert result["enable_switch"] is True
+
+
+def test_enable_switch_passes_commands_only_while_on():
+    from floatenv.envs.switch import EnableSwitch, switched
+
+    assert np.array_equal(switched([0.3, -0.7, 0.01]), np.float32([0.3, -0.7]))
+    assert np.array_equal(switched([0.3, -0.7, 0.0]), [0.0, 0.0])
+    env = EnableSwitch(gym.make("floatenv/SparBallast-v0", scenario=FAST))
+    assert env.action_space.shape == (2,)
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.float32([1.0, -1.0]))
+    assert info["energy_J"] == 0.0  # held: the pump does not run
+    _, _, _, _, info = env.step(np.float32([1.0, 1.0]))
+    assert info["energy_J"] > 0.0
+    for bad in ([1.0], [0.0, np.nan]):
+        with pytest.raises(ValueError, match="action must"):
+            env.step(np.float32(bad))

@@ -46,8 +46,9 @@ def paired(a: dict, b: dict) -> tuple[float, list[float]] | None:
 
 def still_water(env_dir: Path, env_id: str) -> dict | None:
     """Still water, no wind, trained agent: the largest heave [m], inclination [rad], the
-    actuator energy [J] of one episode and the median |action| of each pump or winch (a
-    trained agent should leave the platform at rest)."""
+    actuator energy [J] of one episode, the median |action| of each pump or winch and, for a
+    policy with an enable switch, the share of control steps it ran them (a trained agent
+    should leave the platform at rest)."""
     path = env_dir / "still_water.json"
     if path.exists():
         return json.loads(path.read_text())
@@ -67,12 +68,14 @@ def still_water(env_dir: Path, env_id: str) -> dict | None:
     env.set_start_state(None)  # from the nominal design, as the calm training episodes
     peaks = {"heave": 0.0, "tilt": 0.0}
     actions = []
+    enabled = []
 
     def watch(obs, info):
         m = env.sim.motions()
         peaks["heave"] = max(peaks["heave"], abs(float(m[2])))
         peaks["tilt"] = max(peaks["tilt"], float(np.hypot(m[3], m[4])))
         actions.append(act(obs, info))
+        enabled.append(act.enabled)
         return actions[-1]
 
     ep = run_episode(env, watch, EVAL_SEED_BASE,
@@ -83,6 +86,8 @@ def still_water(env_dir: Path, env_id: str) -> dict | None:
            "tilt_rms_rad": ep["tilt_rms_rad"], "cost": ep["cost"], "terminated": ep["terminated"],
            "median_abs_action": [round(float(a), 3)
                                  for a in np.median(np.abs(actions), axis=0)]}
+    if act.enable_switch:
+        out["enabled_fraction"] = float(np.mean(enabled))
     path.write_text(json.dumps(out, indent=2) + "\n")
     return out
 
@@ -201,7 +206,9 @@ def table(agents: Path) -> str:
             lines += [f"Still water, no wind, trained agent: largest heave "
                       f"{sw['max_heave_m']:.3g} m, largest inclination {sw['max_tilt_rad']:.3g} "
                       f"rad, actuator energy {sw['energy_J']:.3g} J, median |action| per "
-                      f"actuator {sw.get('median_abs_action', 'not recorded')}.", ""]
+                      f"actuator {sw.get('median_abs_action', 'not recorded')}"
+                      + (f", actuators enabled in {100 * sw['enabled_fraction']:.0f} % of the "
+                         f"control steps" if "enabled_fraction" in sw else "") + ".", ""]
     bench = agents / "bench.json"
     if bench.exists():
         data = json.loads(bench.read_text())

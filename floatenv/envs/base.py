@@ -39,7 +39,10 @@ pitch swinging ±1.2° through the episode) that a controller could be rewarded 
 ``calm_fraction`` (training only) makes that share of the episodes still water without wind,
 starting from the nominal design, so that an agent also learns to leave a platform at rest
 alone; the choice comes from its own generator, so the other episodes are the same as with
-``calm_fraction = 0``.
+``calm_fraction = 0``.  ``calm_weight`` (training only) multiplies the reward of those calm
+episodes: their whole cost (a policy that pumps or winches needlessly pays a few hundredths per
+step) is a few per cent of a wave episode's, and without it their gradient is lost in the
+spread of the wave episodes' returns; ``info["cost_*"]`` stay the physical, unweighted terms.
 
 Seeds: ``reset(seed=s)`` makes episode ``s`` (its environment drawn from
 ``default_rng(s)``); a reset without a seed draws the next episode seed from the environment's
@@ -211,6 +214,7 @@ class PlatformEnv(gym.Env):
             pay-outs, as ``options["actuator_state"]``); None: the nominal design.
         calm_fraction: share of still-water, no-wind episodes (from the nominal design) among
             those whose sea state is not given, in [0, 1] (training; see the module docstring).
+        calm_weight: factor on the reward of those calm episodes, in [1, 1000] (training).
         min_command: smallest |action| that runs a pump or winch, in [0, 0.5]; below it the
             actuator is off (pumps have a minimum flow, winches hold on their brake), so an
             idle policy need not output exactly zero.  Default 0; the shipped agents are
@@ -225,8 +229,9 @@ class PlatformEnv(gym.Env):
 
     def __init__(self, model: str | None = None, model_params: dict | None = None,
                  scenario: Scenario | None = None, drift: bool = False, preview: bool = False,
-                 start_state=None, calm_fraction: float = 0.0, min_command: float = 0.0,
-                 render_mode: str | None = None, width: int = 480, height: int = 270) -> None:
+                 start_state=None, calm_fraction: float = 0.0, calm_weight: float = 1.0,
+                 min_command: float = 0.0, render_mode: str | None = None, width: int = 480,
+                 height: int = 270) -> None:
         from floatenv.models import build
         from floatenv.simulation import Simulation
 
@@ -259,6 +264,8 @@ class PlatformEnv(gym.Env):
         self._start_state = None
         self.set_start_state(start_state)
         self.calm_fraction = _number_in("calm_fraction", calm_fraction, 0.0, 1.0)
+        self.calm_weight = _number_in("calm_weight", calm_weight, 1.0, 1000.0)
+        self._reward_weight = 1.0
         self.set_min_command(min_command)
         self._tilt_filtered = np.zeros(2)
         tau = TILT_FILTER_PERIODS * float(np.mean(sc.ranges.tp))
@@ -377,9 +384,11 @@ class PlatformEnv(gym.Env):
             self.episode_seed = int(self.np_random.integers(0, EVAL_SEED_BASE))
         rng = np.random.default_rng(self.episode_seed)
         start = options.get("actuator_state", self._start_state)
+        self._reward_weight = 1.0
         if not given and self._calm():
             given = {"hs": 0.0, "wind": 0.0}
             start = options.get("actuator_state")
+            self._reward_weight = self.calm_weight
         self.episode = self._draw_episode(rng, given)
         self._t = 0
         self._last_hs = self.episode.hs
@@ -467,6 +476,7 @@ class PlatformEnv(gym.Env):
             "cost_energy": float(energy_cost), "terminal_penalty": float(penalty),
             "hs_m": float(self.current_hs()), "wind_N": float(self.current_wind()),
             "max_tension_ratio": float(self._max_tension_ratio),
+            "reward_weight": self._reward_weight,  # calm_weight in calm training episodes
             "motions": self.sim.motions().tolist(),
         }
         if terminated:
@@ -475,7 +485,7 @@ class PlatformEnv(gym.Env):
         if not terminated:
             self._update_probe()
         obs = self._observation()
-        return obs, float(-(cost + penalty)), terminated, truncated, info
+        return obs, float(-(cost + penalty) * self._reward_weight), terminated, truncated, info
 
     # ---------------------------------------------------------------------------- physics
     def _wind_arm(self) -> None:
