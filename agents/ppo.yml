@@ -6,9 +6,14 @@
 #   at rest alone (floatenv/envs/base.py); min_command 0.05: a pump or winch commanded below 5 % of
 #   its rate stays off (minimum flow / brake), so that a policy mean a little off zero does not
 #   integrate into moved water or line length in still water
+# enable_switch (SparBallast, SparTension, SemiTension): the policy has one more action channel
+#   that runs (> 0) or holds (≤ 0) all pumps or winches (floatenv/envs/switch.py); calm_weight 20: the calm training episodes' reward counts
+#   20-fold (their cost is a few per cent of a wave episode's, too small a signal for PPO).
+#   Without both no agent stayed at rest in still water (agents/FINDINGS.md)
 floatenv/SparBallast-v0:
   n_timesteps: 60000
   policy: MlpPolicy
+  enable_switch: true
   n_envs: 2
   n_steps: 256
   batch_size: 64
@@ -25,10 +30,12 @@ floatenv/SparBallast-v0:
   env_kwargs:
     start_state: best-fixed
     calm_fraction: 0.1
+    calm_weight: 20
     min_command: 0.05
 floatenv/SparTension-v0:
   n_timesteps: 60000
   policy: MlpPolicy
+  enable_switch: true
   n_envs: 2
   n_steps: 256
   batch_size: 64
@@ -45,8 +52,9 @@ floatenv/SparTension-v0:
   env_kwargs:
     start_state: best-fixed
     calm_fraction: 0.1
+    calm_weight: 20
     min_command: 0.05
-floatenv/SemiBallast-v0:
+floatenv/SemiBallast-v0:  # the previous agent, kept: a run with enable_switch and calm_weight 20 (at rest in still water) reached validation cost 0.321 vs this agent's 0.310, outside the 2 % bound declared beforehand (agents/FINDINGS.md)
   n_timesteps: 110000  # the shipped policy is the 110 000-step checkpoint of a run declared for 200 000 steps and stopped for session time (validation cost flat from 30 000 steps: agents/SemiBallast/validation_curve.png); an earlier run with i.i.d. exploration stayed at best-fixed's cost from 30 000 to 90 000 steps
   policy: MlpPolicy
   n_envs: 1
@@ -71,6 +79,7 @@ floatenv/SemiBallast-v0:
 floatenv/SemiTension-v0:
   n_timesteps: 40000  # earlier (before the equilibrium start) a second run with gSDE (use_sde, sde_sample_freq 16, gamma 0.99, log_std_init -2) was worse on the validation episodes (0.98 vs 0.74 at 40 000 steps): not kept
   policy: MlpPolicy
+  enable_switch: true
   n_envs: 1
   n_steps: 512
   batch_size: 64
@@ -87,4 +96,5 @@ floatenv/SemiTension-v0:
   env_kwargs:
     start_state: best-fixed
     calm_fraction: 0.1
+    calm_weight: 20
     min_command: 0.05

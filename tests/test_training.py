@@ -104,25 +104,31 @@ def test_subprocess_training_two_envs(tmp_path):
     assert summary["timesteps"] == 128
 
 
+AT_REST_AGENTS = ["SparBallast", "SparTension", "SemiTension", pytest.param(
+    "SemiBallast", marks=pytest.mark.xfail(strict=True, reason=(
+        "the shipped SemiBallast agent has no enable switch and heels ≈ 0.7° in still water; "
+        "its retrained successor stayed at rest but missed the validation bound "
+        "(agents/FINDINGS.md)")))]
+
+
 @pytest.mark.slow
-def test_trained_agents_still_water_episode():
-    """The shipped agents in still water without wind: the episode runs to its end and the
-    platform stays far inside the divergence limit.  Whether it stays *at rest* is a property
-    of each agent, reported in agents/RESULTS.md (not all of them do)."""
+@pytest.mark.parametrize("name", AT_REST_AGENTS)
+def test_trained_agent_stays_at_rest_in_still_water(name, tmp_path):
+    """A shipped agent in still water without wind from the nominal design (computed afresh,
+    not read from the recorded still_water.json): the platform stays at rest — heave under
+    1 cm, inclination under 0.1° — and the episode runs to its end."""
+    import math
+    import shutil
     from pathlib import Path
 
     from floatenv.control.results import still_water
 
-    agents = Path(__file__).resolve().parents[1] / "agents"
-    found = 0
-    for name in ("SparBallast", "SparTension", "SemiBallast", "SemiTension"):
-        if not (agents / name / "policy.zip").exists():
-            continue
-        found += 1
-        out = still_water(agents / name, f"floatenv/{name}-v0")
-        assert out["terminated"] is None
-        assert out["max_tilt_rad"] < 0.1 and out["max_heave_m"] < 1.0
-    assert found
+    agent = Path(__file__).resolve().parents[1] / "agents" / name
+    for f in ("policy.zip", "vecnormalize.pkl"):
+        shutil.copy(agent / f, tmp_path / f)
+    out = still_water(tmp_path, f"floatenv/{name}-v0")
+    assert out["terminated"] is None
+    assert out["max_heave_m"] < 0.01 and out["max_tilt_rad"] < math.radians(0.1), out
 
 
 def test_actuator_settings_travel_with_the_policy_into_evaluation(tmp_path):

@@ -15,6 +15,7 @@ floatenv/SemiTension-v0:
   sde_sample_freq: -1
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
+  enable_switch: true
   n_timesteps: 40000
   env_kwargs:
     start_state:
@@ -31,4 +32,5 @@ floatenv/SemiTension-v0:
     - 0.27480322934597123
     - 0.27480322934597123
     calm_fraction: 0.1
+    calm_weight: 20
     min_command: 0.05

@@ -15,6 +15,7 @@ floatenv/SparTension-v0:
   sde_sample_freq: -1
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-1.0)
+  enable_switch: true
   n_timesteps: 60000
   env_kwargs:
     start_state:
@@ -22,4 +23,5 @@ floatenv/SparTension-v0:
     - -0.5070255572568221
     - -0.5070255572568225
     calm_fraction: 0.1
+    calm_weight: 20
     min_command: 0.05
