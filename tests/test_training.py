@@ -215,6 +215,6 @@ def test_enable_switch_passes_commands_only_while_on():
     assert info["energy_J"] == 0.0  # held: the pump does not run
     _, _, _, _, info = env.step(np.float32([1.0, 1.0]))
     assert info["energy_J"] > 0.0
-    for bad in ([1.0], [0.0, np.nan]):
+    for bad in ([1.0], [0.0, np.nan], [0.0, 1.5]):
         with pytest.raises(ValueError, match="action must"):
             env.step(np.float32(bad))

@@ -41,4 +41,6 @@ class EnableSwitch(gym.ActionWrapper):
                              f"the enable channel last), got {np.shape(action)}")
         if not np.all(np.isfinite(a)):  # the enable channel is checked here, the rest by env
             raise ValueError(f"action must be finite (no NaN/inf), got {a.tolist()}")
+        if abs(a[-1]) > 1.0 + 1e-6:
+            raise ValueError(f"action must lie in [-1, 1], also its enable channel (last), got {a[-1]}")
         return switched(a)
