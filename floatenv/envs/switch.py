@@ -42,5 +42,6 @@ class EnableSwitch(gym.ActionWrapper):
         if not np.all(np.isfinite(a)):  # the enable channel is checked here, the rest by env
             raise ValueError(f"action must be finite (no NaN/inf), got {a.tolist()}")
         if abs(a[-1]) > 1.0 + 1e-6:
-            raise ValueError(f"action must lie in [-1, 1], also its enable channel (last), got {a[-1]}")
+            raise ValueError(f"action must lie in [-1, 1], also its enable channel (last), "
+                             f"got {a[-1]}")
         return switched(a)
