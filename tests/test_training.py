@@ -198,6 +198,10 @@ def test_enable_switch_trains_and_holds_the_actuators_when_off(tmp_path):
     a = act(obs)
     assert a.shape == env.action_space.shape
     assert act.enabled or np.all(a == 0.0)
+    raw, _ = model.predict(act.norm.normalize_obs(obs), deterministic=True)
+    from floatenv.envs.switch import switched
+
+    assert np.array_equal(a, switched(np.clip(raw, -1.0, 1.0)))  # the policy's own mapping
     result = evaluate("floatenv/SparBallast-v0", out / "policy.zip", 1, 0,
                       env_kwargs={"scenario": FAST})
     assert result["enable_switch"] is True

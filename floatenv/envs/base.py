@@ -185,6 +185,19 @@ def check_sea_values(values: dict[str, Any]) -> dict[str, float]:
     return out
 
 
+def checked_action(action, shape: tuple[int, ...]) -> np.ndarray:
+    """``action`` as a float array clipped to [−1, 1]; ValueError (naming the allowed shape or
+    range) for a wrong shape, NaN/inf or a value outside [−1, 1]."""
+    a = np.asarray(action, dtype=float).reshape(-1)
+    if a.shape != shape:
+        raise ValueError(f"action must have shape {shape}, got {np.shape(action)}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"action must be finite (no NaN/inf), got {a.tolist()}")
+    if np.any(np.abs(a) > 1.0 + 1e-6):
+        raise ValueError(f"action must lie in [-1, 1] (the action space), got {a.tolist()}")
+    return np.clip(a, -1.0, 1.0)
+
+
 def _number_in(name: str, value: Any, low: float, high: float) -> float:
     """``float(value)`` if it lies in [low, high], else a ValueError naming ``name``."""
     try:
@@ -424,15 +437,7 @@ class PlatformEnv(gym.Env):
 
         if self.episode is None:
             raise RuntimeError("call reset() before step()")
-        a = np.asarray(action, dtype=float).reshape(-1)
-        if a.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape}, got "
-                             f"{np.shape(action)}")
-        if not np.all(np.isfinite(a)):
-            raise ValueError(f"action must be finite (no NaN/inf), got {a.tolist()}")
-        if np.any(np.abs(a) > 1.0 + 1e-6):
-            raise ValueError(f"action must lie in [-1, 1] (the action space), got {a.tolist()}")
-        a = np.clip(a, -1.0, 1.0)
+        a = checked_action(action, self.action_space.shape)
         if self.min_command > 0.0:
             a = np.where(np.abs(a) < self.min_command, 0.0, a)
         if self.drift and self._t % 10 == 0 and self._t:

@@ -18,6 +18,8 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 
+from floatenv.envs.base import checked_action
+
 
 def switched(action: np.ndarray) -> np.ndarray:
     """The actuator commands of an action with its enable channel last: the commands if the
@@ -35,13 +37,4 @@ class EnableSwitch(gym.ActionWrapper):
         self.action_space = gym.spaces.Box(-1.0, 1.0, (n + 1,), np.float32)
 
     def action(self, action) -> np.ndarray:
-        a = np.asarray(action, dtype=float).reshape(-1)
-        if a.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape} (actuators and "
-                             f"the enable channel last), got {np.shape(action)}")
-        if not np.all(np.isfinite(a)):  # the enable channel is checked here, the rest by env
-            raise ValueError(f"action must be finite (no NaN/inf), got {a.tolist()}")
-        if abs(a[-1]) > 1.0 + 1e-6:
-            raise ValueError(f"action must lie in [-1, 1], also its enable channel (last), "
-                             f"got {a[-1]}")
-        return switched(a)
+        return switched(checked_action(action, self.action_space.shape))
