@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Rebuild everything in agents/: PPO training (sequential; n_envs copies from ppo.yml), the four
+# Rebuild everything in agents/: PPO training (sequential; n_envs copies from ppo.yml), the five
 # baselines and the PPO evaluation on 30 held-out episodes (seed 0: episode seeds 1e9 … 1e9+29),
 # the results table agents/RESULTS.md.  Usage: agents/reproduce.sh [train|baselines|evaluate|table]
 set -euo pipefail
@@ -11,7 +11,7 @@ step=${1:-all}
 if [[ $step == all || $step == baselines ]]; then
   for e in $ENVS; do
     mkdir -p agents/$e
-    for kind in best-fixed passive feedback oracle-static; do
+    for kind in best-fixed passive feedback oracle-static oracle-tracking; do
       [[ -s agents/$e/baseline_$kind.json ]] && continue  # resume: keep finished records
       $BIN/floatenv baseline floatenv/$e-v0 --kind $kind --episodes $EPISODES --seed 0 --json \
         > agents/$e/baseline_$kind.json.part

@@ -760,7 +760,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("baseline", help="evaluate a baseline controller on held-out episodes",
                        description="passive | best-fixed (scipy-optimised static setting, "
                                    "saved in agents/ENV/best_fixed.json) | feedback | "
-                                   "oracle-static (best static setting per episode).")
+                                   "oracle-static (best static setting per episode) | "
+                                   "oracle-tracking (that setting reached at the pumps' or "
+                                   "winches' rate from the best-fixed start).")
     _add_env_args(p)
     p.add_argument("--kind", required=True, choices=BASELINES, help="baseline")
     p.add_argument("--episodes", type=int, default=30, metavar="N", help="(default 30)")

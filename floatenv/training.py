@@ -516,6 +516,6 @@ def evaluate_baseline(env_id: str, kind: str, episodes: int, seed: int,
     if kind == "feedback":
         start = baseline.start_state
         out["start_state"] = None if start is None else start.tolist()
-    if kind in ("best-fixed", "oracle-static"):
+    if kind in ("best-fixed", "oracle-static", "oracle-tracking"):
         out["best_fixed"] = {k: v for k, v in baseline.fixed_record().items() if k != "how"}
     return out

@@ -14,6 +14,7 @@ from floatenv.control.baselines import (
     BestFixed,
     Feedback,
     OracleStatic,
+    OracleTracking,
     Passive,
     make_baseline,
     optimise_fixed,
@@ -64,6 +65,58 @@ def test_oracle_is_no_worse_than_best_fixed_or_passive(tmp_path):
     passive = Passive(env).run(seed)
     assert oracle["cost"] <= min(fixed["cost"], passive["cost"]) + 1e-12
     assert oracle["oracle"]["evaluations"] <= 6
+
+
+@pytest.mark.parametrize("env_id", ["floatenv/SemiBallast-v0", "floatenv/SparTension-v0"])
+def test_command_towards_reaches_a_setting_at_the_actuator_rate(env_id):
+    """``command_towards`` runs the fastest actuator at full rate until the gap is smaller
+    than one control step's travel, then closes it exactly in that step."""
+    env = make(env_id)
+    env.reset(seed=EVAL_SEED_BASE)
+    act, dt = env.actuators, env.control_dt
+    target = act.static_state(np.array([0.2, 0.5][-act.static_dim():]), 0.3)
+
+    def state() -> np.ndarray:
+        return 2 * act.fills() - 1 if hasattr(act, "fills") else act.offset / act.design.travel
+
+    gaps = []
+    for _ in range(200):
+        command = act.command_towards(target, dt)
+        assert np.abs(command).max() <= 1.0 + 1e-12
+        gaps.append(np.abs(state() - target).max())
+        if gaps[-1] < 1e-12:
+            break
+        assert np.abs(command).max() == pytest.approx(1.0) or gaps[-1] < gaps[0]
+        act.begin_step(env, command)
+        if hasattr(act, "fills"):
+            assert act.fills().sum() == pytest.approx(act.nominal.sum() / act.capacity[0])
+        else:
+            act._integrate(dt, slice(None))
+    assert gaps[-1] < 1e-12 and len(gaps) > 2  # more than one step: rate-limited
+    assert np.all(np.diff(gaps) < 0)
+
+
+def test_oracle_tracking_pumps_from_best_fixed_to_the_oracle_setting(tmp_path):
+    env = make("floatenv/SemiBallast-v0", episode_seconds=4.0)
+    env_id = "floatenv/SemiBallast-v0"
+    record = optimise_fixed(env, env_id, n_seeds=1)
+    path = tmp_path / "fixed.json"
+    path.write_text(json.dumps(record))
+    seed = EVAL_SEED_BASE + 3
+    oracle = OracleStatic(env, env_id, path).run(seed)
+    tracking = OracleTracking(env, env_id, path).run(seed)
+    assert tracking["oracle"]["theta"] == oracle["oracle"]["theta"]
+    start = np.asarray(record["actuator_state"])
+    target = np.asarray(tracking["oracle"]["target_state"])
+    end = 2 * env.actuators.fills() - 1
+    assert np.abs(target - start).max() > 0.01
+    # pumped towards the target, paying for it, no faster than the pumps can move water
+    assert np.abs(end - target).max() < np.abs(start - target).max()
+    assert tracking["energy_J"] > 0
+    act = env.actuators
+    moved = np.abs(end - start) / 2 * act.capacity
+    assert np.all(moved <= env.n_steps * env.control_dt * np.abs(act.incidence) @ act.max_rate
+                  * (1 + 1e-9))
 
 
 def test_feedback_trims_a_steady_heel_away():

@@ -24,6 +24,15 @@
   (nominal design, best-fixed, range end, parabola vertex: ≤ 5 episodes per episode); the
   nominal design and the best-fixed setting are candidates, so it never does worse than
   either.  It bounds what slow (static) tuning could buy when the sea state is known.
+* ``oracle-tracking`` — oracle-static's setting, but reached as a real controller would have
+  to: each episode starts from the best-fixed setting (as feedback and PPO do) and the pumps
+  or winches drive the tanks or lines towards that episode's oracle-static setting at up to
+  full rate from the first control step, paying its energy (``command_towards`` of the
+  actuator systems).  Where the rate limit matters it shows how much of oracle-static's
+  gain a causal, rate-limited controller could reach even knowing the sea state from the
+  first step (a reference, not a strict bound): the semi's oracle settings lie a median 34 m³
+  and up to 71 m³ per tank from best-fixed's, and its four 0.5 m³/s ring pumps take a median
+  56 s and up to 98 s of a 160 s episode to get there (30 held-out episodes).
 """
 
 from __future__ import annotations
@@ -38,7 +47,7 @@ import numpy as np
 from floatenv.control.episodes import run_episode
 from floatenv.envs.base import EVAL_SEED_BASE
 
-BASELINES = ("passive", "best-fixed", "feedback", "oracle-static")
+BASELINES = ("passive", "best-fixed", "feedback", "oracle-static", "oracle-tracking")
 AGENTS_DIR = Path(__file__).resolve().parents[2] / "agents"
 TRAINING_SEEDS = 5  # episodes of the best-fixed objective
 
@@ -274,6 +283,46 @@ class OracleStatic(Baseline):
         return out
 
 
+class OracleTracking(Baseline):
+    """Drive the actuators to the episode's oracle-static setting from the best-fixed start
+    (module docstring); the setting comes from the saved oracle-static record of the same
+    environment and best-fixed setting when there is one, else from a fresh search."""
+
+    name = "oracle-tracking"
+
+    def __init__(self, env, env_id: str, path: Path | None = None, log=None) -> None:
+        super().__init__(env)
+        self.oracle = OracleStatic(env, env_id, path, log=log)
+        self.start = np.asarray(self.oracle.fixed["actuator_state"], float)
+        self.known: dict[int, list[float]] = {}
+        saved = agent_dir(env_id) / "baseline_oracle-static.json"
+        if path is None and saved.exists() and saved.stat().st_size:
+            record = json.loads(saved.read_text())
+            if record.get("env_id") == env_id and record.get("best_fixed", {}).get(
+                    "theta") == self.oracle.fixed["theta"]:
+                self.known = {e["seed"]: e["oracle"]["theta"]
+                              for e in record.get("per_episode", []) if "oracle" in e}
+
+    def fixed_record(self) -> dict:
+        return self.oracle.fixed
+
+    def run(self, seed: int) -> dict:
+        env = self.env
+        theta = self.known.get(seed)
+        if theta is None:
+            theta = self.oracle.run(seed)["oracle"]["theta"]
+        env.reset(seed=seed)
+        target = env.actuators.static_state(np.asarray(theta, float), env.episode.heading)
+
+        def act(obs, info) -> np.ndarray:
+            command = env.actuators.command_towards(target, env.control_dt)
+            return command.astype(np.float32)
+
+        out = run_episode(env, act, seed, {"actuator_state": self.start})
+        out["oracle"] = {"theta": list(theta), "target_state": target.tolist()}
+        return out
+
+
 class Feedback(Baseline):
     """Trim control (ballast) or PD through differential line length (winches)."""
 
@@ -349,4 +398,6 @@ def make_baseline(kind: str, env, env_id: str, path: Path | None = None,
         return Feedback(env, start_state=record["actuator_state"] if record else None)
     if kind == "oracle-static":
         return OracleStatic(env, env_id, path, log=log)
+    if kind == "oracle-tracking":
+        return OracleTracking(env, env_id, path, log=log)
     raise ValueError(f"--kind must be one of {', '.join(BASELINES)}, got {kind!r}")

@@ -2,7 +2,8 @@
 
 ``python -m floatenv.control.results agents > agents/RESULTS.md`` (``--readme``: the compact
 tables of the README) reads, per environment,
-``baseline_{passive,best-fixed,feedback,oracle-static}.json`` (``floatenv baseline --json``),
+``baseline_{passive,best-fixed,feedback,oracle-static,oracle-tracking}.json``
+(``floatenv baseline --json``),
 ``evaluation.json`` (``floatenv evaluate --json``) and ``still_water.json`` (written here if
 missing: one still-water, no-wind episode of the trained agent).
 """
@@ -17,7 +18,7 @@ from pathlib import Path
 ENVS = ("SparBallast", "SparTension", "SemiBallast", "SemiTension")
 ROWS = (("passive", "baseline_passive.json"), ("best-fixed", "baseline_best-fixed.json"),
         ("feedback", "baseline_feedback.json"), ("oracle-static", "baseline_oracle-static.json"),
-        ("PPO", "evaluation.json"))
+        ("oracle-tracking", "baseline_oracle-tracking.json"), ("PPO", "evaluation.json"))
 
 
 def _fmt(value: float, ci: list[float], digits: int = 3) -> str:
@@ -138,8 +139,10 @@ def table(agents: Path) -> str:
              "equilibrium (a static setting's own heel or sinkage and the mean offset from the "
              "wind load included); energy: actuator electrical energy per episode.  Passive "
              "is the nominal design; best-fixed and oracle-static hold their static setting "
-             "from the start; feedback and PPO start every episode from the best-fixed setting "
-             "and adapt from there; every episode starts at its start setting's still-water "
+             "from the start; feedback, oracle-tracking and PPO start every episode from the "
+             "best-fixed setting and adapt from there (oracle-tracking: pumps or winches run "
+             "towards the episode's oracle-static setting at up to full rate); every episode "
+             "starts at its start setting's still-water "
              "equilibrium (agents/README.md).  "
              "Regenerate: `agents/reproduce.sh`.", ""]
     findings = agents / "FINDINGS.md"
@@ -186,7 +189,17 @@ def table(agents: Path) -> str:
                 text += (f" Oracle-static relative to best-fixed: "
                          f"{100 * (orc['cost_mean'] / bf['cost_mean'] - 1):+.1f} % — what "
                          f"knowing each episode's sea and wind buys a static setting.")
-            for label, rec in (("PPO", ppo), ("oracle-static", orc)):
+            track = recs.get("oracle-tracking")
+            if track:
+                apart = track["cost_ci95"][1] < bf["cost_ci95"][0]
+                text += (f" Oracle-tracking (that setting pumped or winched to from the "
+                         f"best-fixed start at the actuators' rate) relative to best-fixed: "
+                         f"{100 * (track['cost_mean'] / bf['cost_mean'] - 1):+.1f} % "
+                         f"({'intervals do not overlap' if apart else 'intervals overlap'}) — "
+                         f"what knowing the sea state from the first step buys a "
+                         f"rate-limited controller.")
+            for label, rec in (("PPO", ppo), ("oracle-static", orc),
+                               ("oracle-tracking", track)):
                 pair = paired(rec, bf) if rec else None
                 if pair:
                     text += (f" Paired per episode, {label} relative to best-fixed: "

@@ -248,6 +248,15 @@ class BallastSystem:
         env._max_tension_ratio = max(env._max_tension_ratio, float(ratio.max(initial=0.0)))
         return "line_break" if np.any(ratio > 1.0) else None
 
+    def command_towards(self, state: np.ndarray, dt: float) -> np.ndarray:
+        """Pump commands in [−1, 1] that move the tanks towards ``state`` (fills 2f − 1) as
+        fast as the pumps allow: the least-norm flows q with B q = ΔV / dt, scaled down
+        together (same direction) when one exceeds its rate; ``dt`` [s] the control step."""
+        target = (np.asarray(state, float) + 1) / 2 * self.capacity
+        q, *_ = np.linalg.lstsq(self.incidence, (target - self.volumes) / dt, rcond=None)
+        a = q / self.max_rate
+        return a / max(1.0, float(np.abs(a).max()))
+
     def fills(self) -> np.ndarray:
         return self.volumes / self.capacity
 

@@ -116,6 +116,12 @@ class WinchSystem:
         env._max_tension_ratio = max(env._max_tension_ratio, float(ratio.max(initial=0.0)))
         return "line_break" if np.any(ratio > 1.0) else None
 
+    def command_towards(self, state: np.ndarray, dt: float) -> np.ndarray:
+        """Winch commands in [−1, 1] that move the line offsets towards ``state`` (ΔL/travel)
+        at up to full speed; ``dt`` [s] the control step."""
+        gap = np.asarray(state, float) * self.design.travel - self.offset
+        return np.clip(gap / (self.design.max_speed * dt), -1.0, 1.0)
+
     def observation(self, env) -> np.ndarray:
         return np.concatenate([self.offset / self.design.travel,
                                self.lines.tensions() / self.design.breaking_load])
