@@ -104,15 +104,8 @@ def test_subprocess_training_two_envs(tmp_path):
     assert summary["timesteps"] == 128
 
 
-AT_REST_AGENTS = ["SparBallast", "SparTension", "SemiTension", pytest.param(
-    "SemiBallast", marks=pytest.mark.xfail(strict=True, reason=(
-        "the shipped SemiBallast agent has no enable switch and heels ≈ 0.7° in still water; "
-        "its retrained successor stayed at rest but missed the validation bound "
-        "(agents/FINDINGS.md)")))]
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("name", AT_REST_AGENTS)
+@pytest.mark.parametrize("name", ["SparBallast", "SparTension", "SemiBallast", "SemiTension"])
 def test_trained_agent_stays_at_rest_in_still_water(name, tmp_path):
     """A shipped agent in still water without wind from the nominal design (computed afresh,
     not read from the recorded still_water.json): the platform stays at rest — heave under

@@ -15,7 +15,8 @@ floatenv/SemiBallast-v0:
   sde_sample_freq: 16
   normalize: dict(norm_obs=True, norm_reward=True, clip_obs=10.0)
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-2.0)
-  n_timesteps: 200000
+  enable_switch: true
+  n_timesteps: 110000
   env_kwargs:
     start_state:
     - -0.0773022303076395
@@ -23,4 +24,5 @@ floatenv/SemiBallast-v0:
     - 0.07730223030763939
     - -0.0773022303076395
     calm_fraction: 0.1
+    calm_weight: 20
     min_command: 0.05
