@@ -79,20 +79,20 @@ def test_command_towards_reaches_a_setting_at_the_actuator_rate(env_id):
     def state() -> np.ndarray:
         return 2 * act.fills() - 1 if hasattr(act, "fills") else act.offset / act.design.travel
 
-    gaps = []
+    gaps, peaks = [], []
     for _ in range(200):
-        command = act.command_towards(target, dt)
-        assert np.abs(command).max() <= 1.0 + 1e-12
         gaps.append(np.abs(state() - target).max())
         if gaps[-1] < 1e-12:
             break
-        assert np.abs(command).max() == pytest.approx(1.0) or gaps[-1] < gaps[0]
+        command = act.command_towards(target, dt)
+        peaks.append(np.abs(command).max())
         act.begin_step(env, command)
         if hasattr(act, "fills"):
             assert act.fills().sum() == pytest.approx(act.nominal.sum() / act.capacity[0])
         else:
             act._integrate(dt, slice(None))
-    assert gaps[-1] < 1e-12 and len(gaps) > 2  # more than one step: rate-limited
+    assert gaps[-1] < 1e-12 and len(peaks) > 2  # more than one step: rate-limited
+    assert np.allclose(peaks[:-1], 1.0) and peaks[-1] <= 1.0 + 1e-12
     assert np.all(np.diff(gaps) < 0)
 
 
