@@ -129,6 +129,16 @@ def agent_dir(env_id: str) -> Path:
     return AGENTS_DIR / env_id.split("/")[-1].rsplit("-v", 1)[0]
 
 
+def saved_record(env_id: str, kind: str) -> dict | None:
+    """The saved ``agents/<Env>/baseline_<kind>.json`` of ``env_id``, or None when it is
+    missing, empty (still being written) or of another environment."""
+    path = agent_dir(env_id) / f"baseline_{kind}.json"
+    if not (path.exists() and path.stat().st_size):
+        return None
+    record = json.loads(path.read_text())
+    return record if record.get("env_id") == env_id else None
+
+
 def fixed_path(env_id: str, env=None) -> Path:
     """``agents/<Env>/best_fixed.json`` for the environment's default model;
     ``best_fixed_<model>.json`` beside it for another model (never overwrites the former)."""
@@ -222,12 +232,9 @@ class OracleStatic(Baseline):
         # the nominal design's episodes of the passive baseline's record (same env and
         # seeds: deterministic) save one episode per oracle search
         self.known: dict[int, dict] = {}
-        passive = agent_dir(env_id) / "baseline_passive.json"
-        if path is None and passive.exists() and passive.stat().st_size:
-            record = json.loads(passive.read_text())
-            if record.get("env_id") == env_id and record.get("per_episode") \
-                    and self.fixed.get("model") == env.scenario.model:
-                self.known = {e["seed"]: e for e in record["per_episode"]}
+        record = saved_record(env_id, "passive") if path is None else None
+        if record and record.get("per_episode") and self.fixed.get("model") == env.scenario.model:
+            self.known = {e["seed"]: e for e in record["per_episode"]}
 
     def fixed_record(self) -> dict:
         return self.fixed
@@ -295,13 +302,10 @@ class OracleTracking(Baseline):
         self.oracle = OracleStatic(env, env_id, path, log=log)
         self.start = np.asarray(self.oracle.fixed["actuator_state"], float)
         self.known: dict[int, list[float]] = {}
-        saved = agent_dir(env_id) / "baseline_oracle-static.json"
-        if path is None and saved.exists() and saved.stat().st_size:
-            record = json.loads(saved.read_text())
-            if record.get("env_id") == env_id and record.get("best_fixed", {}).get(
-                    "theta") == self.oracle.fixed["theta"]:
-                self.known = {e["seed"]: e["oracle"]["theta"]
-                              for e in record.get("per_episode", []) if "oracle" in e}
+        record = saved_record(env_id, "oracle-static") if path is None else None
+        if record and record.get("best_fixed", {}).get("theta") == self.oracle.fixed["theta"]:
+            self.known = {e["seed"]: e["oracle"]["theta"]
+                          for e in record.get("per_episode", []) if "oracle" in e}
 
     def fixed_record(self) -> dict:
         return self.oracle.fixed
