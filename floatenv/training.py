@@ -44,6 +44,7 @@ from typing import Any
 
 import numpy as np
 
+from floatenv.control.prior import PRIORS, FeedbackPrior, feedback_settings, with_residual
 from floatenv.envs import check_env_id
 from floatenv.envs.base import EVAL_SEED_BASE
 from floatenv.envs.switch import switched
@@ -72,7 +73,31 @@ DEFAULT_HYPERPARAMS: dict[str, Any] = {
     # floatenv's own: one more action channel that runs or holds all actuators
     # (floatenv.envs.switch), so that a policy can be exactly idle
     "enable_switch": False,
+    # floatenv's own: "feedback" trains a residual on the tuned trim controller
+    # (floatenv.control.prior)
+    "prior": "none",
+    "algorithm": "ppo",
 }
+#: default SAC hyperparameters (stable-baselines3's, except the ones floatenv shares with PPO)
+DEFAULT_SAC_HYPERPARAMS: dict[str, Any] = {
+    "policy": "MlpPolicy", "n_envs": 2, "learning_rate": 3.0e-4, "buffer_size": 1_000_000,
+    "learning_starts": 100, "batch_size": 256, "tau": 0.005, "gamma": 0.99, "train_freq": 1,
+    "gradient_steps": 1, "ent_coef": "auto", "use_sde": False, "sde_sample_freq": -1,
+    "normalize": DEFAULT_HYPERPARAMS["normalize"], "policy_kwargs": "dict(net_arch=[256, 256])",
+    "enable_switch": False, "prior": "none", "algorithm": "sac",
+}
+#: the hyperparameters each algorithm takes, besides the shared ones (COMMON_KEYS)
+ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
+    "ppo": ("n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda", "learning_rate",
+            "clip_range", "ent_coef", "vf_coef", "max_grad_norm", "use_sde", "sde_sample_freq",
+            "policy_kwargs"),
+    "sac": ("learning_rate", "buffer_size", "learning_starts", "batch_size", "tau", "gamma",
+            "train_freq", "gradient_steps", "ent_coef", "use_sde", "sde_sample_freq",
+            "policy_kwargs"),
+}
+COMMON_KEYS = ("algorithm", "prior", "policy", "n_envs", "n_timesteps", "normalize",
+               "enable_switch", "env_kwargs")
+DEFAULTS = {"ppo": DEFAULT_HYPERPARAMS, "sac": DEFAULT_SAC_HYPERPARAMS}
 #: validation episodes are evaluation_seeds(VALIDATION_SEED, n)
 VALIDATION_SEED = 500_000_000
 POLICY_FILE = "policy.zip"
@@ -118,11 +143,18 @@ HYPERPARAM_RULES: dict[str, tuple[str, float, float]] = {
     "use_sde": ("bool", 0, 0), "sde_sample_freq": ("int", -1, 1e9),
     "enable_switch": ("bool", 0, 0), "policy": ("str", 0, 0), "normalize": ("dict", 0, 0),
     "policy_kwargs": ("dict", 0, 0), "env_kwargs": ("dict", 0, 0),
+    "algorithm": ("str", 0, 0), "prior": ("str", 0, 0),
+    "buffer_size": ("int", 1, 1e9), "learning_starts": ("int", 0, 1e12),
+    "tau": ("float", 0.0, 1.0), "train_freq": ("int", 1, 1e9),
+    "gradient_steps": ("int", -1, 1e6),
 }
 POLICIES = ("MlpPolicy",)
+#: the values of the string hyperparameters
+CHOICES: dict[str, tuple[str, ...]] = {"policy": POLICIES, "algorithm": tuple(ALGORITHM_KEYS),
+                                       "prior": PRIORS}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "epsilon")
 POLICY_KWARGS = ("net_arch", "log_std_init", "ortho_init", "full_std", "squash_output",
-                 "use_expln", "share_features_extractor")
+                 "use_expln", "share_features_extractor", "clip_mean")
 
 
 def _check_value(where: str, key: str, value: Any) -> Any:
@@ -133,8 +165,13 @@ def _check_value(where: str, key: str, value: Any) -> Any:
             raise ValueError(f"{name} must be true or false, got {value!r}")
         return value
     if kind == "str":
-        if value not in POLICIES:
-            raise ValueError(f"{name} must be one of {', '.join(POLICIES)}, got {value!r}")
+        if value not in CHOICES[key]:
+            raise ValueError(f"{name} must be one of {', '.join(CHOICES[key])}, got {value!r}")
+        return value
+    if key == "ent_coef" and isinstance(value, str):  # SAC's automatic entropy coefficient
+        if not re.fullmatch(r"auto(_\d+(\.\d*)?(e-?\d+)?)?", value):
+            raise ValueError(f"{name} must be a number in [0, 100], 'auto' or 'auto_<initial>' "
+                             f"(SAC), got {value!r}")
         return value
     if kind == "dict":
         value = _literal(value, name)
@@ -153,14 +190,28 @@ def _check_value(where: str, key: str, value: Any) -> Any:
     return int(value) if kind == "int" else float(value)
 
 
-def check_hyperparams(params: dict[str, Any], env_id: str, where: str = "config") -> dict:
-    """Validate PPO hyperparameters (types, ranges, the keys of ``normalize``,
-    ``policy_kwargs`` and ``env_kwargs``); ValueError names the key and its allowed range."""
+def check_hyperparams(params: dict[str, Any], env_id: str, where: str = "config",
+                      algorithm: str | None = None) -> dict:
+    """Validate the hyperparameters of ``algorithm`` (default: ``params["algorithm"]`` or PPO):
+    types, ranges, the keys of ``normalize``, ``policy_kwargs`` and ``env_kwargs``;
+    ValueError names the key and its allowed range."""
     unknown = set(params) - set(HYPERPARAM_RULES)
     if unknown:
         raise ValueError(f"{where} unknown key(s) {', '.join(sorted(map(str, unknown)))}; "
                          f"allowed: {', '.join(HYPERPARAM_RULES)}")
+    algorithm = algorithm or _check_value(where, "algorithm", params.get("algorithm", "ppo"))
+    allowed = COMMON_KEYS + ALGORITHM_KEYS[algorithm]
+    foreign = set(params) - set(allowed)
+    if foreign:
+        raise ValueError(f"{where} key(s) {', '.join(sorted(foreign))} are not hyperparameters "
+                         f"of algorithm {algorithm}; it takes: {', '.join(allowed)}")
     out = {key: _check_value(where, key, value) for key, value in params.items()}
+    if algorithm == "ppo" and isinstance(out.get("ent_coef"), str):
+        raise ValueError(f"{where} ent_coef must be a number in [0, 100] for PPO ('auto' is "
+                         f"SAC's), got {out['ent_coef']!r}")
+    if out.get("prior", "none") != "none" and out.get("enable_switch"):
+        raise ValueError(f"{where} prior {out['prior']} and enable_switch: a residual on the "
+                         "feedback controller has no enable channel; set enable_switch false")
     for key, allowed in (("normalize", NORMALIZE_KEYS), ("policy_kwargs", POLICY_KWARGS)):
         bad = set(map(str, out.get(key) or {})) - set(allowed)
         if bad:
@@ -194,9 +245,8 @@ def load_config(path: str | Path | None, env_id: str) -> dict[str, Any]:
     out-of-range key."""
     import yaml
 
-    params = dict(DEFAULT_HYPERPARAMS)
     if path is None:
-        return params
+        return dict(DEFAULT_HYPERPARAMS)
     where = f"--config {path}:"
     try:
         text = Path(path).read_text()
@@ -222,6 +272,7 @@ def load_config(path: str | Path | None, env_id: str) -> dict[str, Any]:
         raise ValueError(f"{where} the entry {env_id} must be a mapping of hyperparameters, "
                          f"got {entry!r}")
     checked = check_hyperparams(entry, env_id, f"{where} {env_id}:")
+    params = dict(DEFAULTS[checked.get("algorithm", "ppo")])
     # dict(...) strings stay as written (rl-zoo style), the rest as checked
     params.update({k: entry[k] if HYPERPARAM_RULES[k][0] == "dict" and entry[k] is not None
                    else v for k, v in checked.items()})
@@ -244,16 +295,18 @@ def _plain(value: Any) -> Any:
 
 
 def make_vec_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict | None = None,
-                 enable_switch: bool = False, threads: int | None = None):
+                 enable_switch: bool = False, threads: int | None = None,
+                 prior: dict | None = None):
     """``n_envs`` seeded copies stepped together on MuJoCo's thread pool
     (:class:`floatenv.envs.vector.PlatformVectorEnv`, ``threads`` threads) behind the
     stable-baselines3 VecEnv interface; ``enable_switch``: with the enable channel of
-    :mod:`floatenv.envs.switch`."""
+    :mod:`floatenv.envs.switch`; ``prior``: the actions are residuals on the feedback
+    controller of these settings (:mod:`floatenv.control.prior`)."""
     from floatenv.envs.vector import PlatformVectorEnv, SB3VecEnv
 
     threads = min(n_envs, 2) if threads is None else threads
     vector = PlatformVectorEnv(env_id, n_envs, threads, "same_step", **dict(env_kwargs or {}))
-    venv = SB3VecEnv(vector, enable_switch)
+    venv = SB3VecEnv(vector, enable_switch, prior)
     venv.seed(seed)
     return venv
 
@@ -280,9 +333,9 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
           progress_bar: bool = True, checkpoint_every: int = 10_000,
           overrides: dict | None = None, validation_episodes: int = 10, log=print,
           threads: int | None = None) -> dict:
-    """Train PPO; returns a summary (paths, timesteps, seconds). See the module docstring."""
+    """Train PPO or SAC; returns a summary (paths, timesteps, seconds). See the module
+    docstring."""
     import yaml
-    from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import CheckpointCallback
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
@@ -299,8 +352,10 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     # everything the user gave is checked before anything is written
     params = load_config(config, env_id)
     if overrides:
-        check_hyperparams(overrides, env_id, "overrides:")
+        check_hyperparams(overrides, env_id, "overrides:", params["algorithm"])
         params.update(overrides)
+    algorithm = params["algorithm"]
+    algo = algorithm_class(algorithm)
     _check_env_kwargs(env_kwargs or {}, env_id, "env_kwargs")
     _one_thread()
     out = Path(out)
@@ -316,7 +371,8 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     (out / CONFIG_FILE).write_text(yaml.safe_dump({env_id: _plain(params)}, sort_keys=False))
 
     switch = bool(params["enable_switch"])
-    venv = VecMonitor(make_vec_env(env_id, n_envs, seed, kwargs, switch, threads),
+    prior = _prior_record(env_id, kwargs, params["prior"])
+    venv = VecMonitor(make_vec_env(env_id, n_envs, seed, kwargs, switch, threads, prior),
                       filename=str(out / "monitor.csv"))
     norm = dict(_literal(params["normalize"]))
     start = time.time()
@@ -328,34 +384,32 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     if checkpoint is not None:
         venv = VecNormalize.load(str(checkpoint[1]), venv)
         venv.training = True
-        model = PPO.load(str(checkpoint[0]), env=venv, device="cpu", tensorboard_log=tb)
+        model = algo.load(str(checkpoint[0]), env=venv, device="cpu", tensorboard_log=tb)
         done = int(model.num_timesteps)
         log(f"resuming from {checkpoint[0]} at {done} timesteps")
     else:
         venv = VecNormalize(venv, gamma=params["gamma"], **norm)
-        ppo_kwargs = {k: _literal(params[k]) for k in (
-            "n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda", "learning_rate",
-            "clip_range", "ent_coef", "vf_coef", "max_grad_norm", "use_sde",
-            "sde_sample_freq", "policy_kwargs")}
-        model = PPO(params["policy"], venv, seed=seed, device="cpu", verbose=0,
-                    tensorboard_log=tb, **ppo_kwargs)
+        algo_kwargs = {k: _literal(params[k]) for k in ALGORITHM_KEYS[algorithm]}
+        model = algo(params["policy"], venv, seed=seed, device="cpu", verbose=0,
+                     tensorboard_log=tb, **algo_kwargs)
     model.floatenv_env_id = env_id
     model.floatenv_env_kwargs = kwargs
     model.floatenv_enable_switch = switch
+    model.floatenv_prior = prior
     remaining = int(timesteps) - done
     callback = CheckpointCallback(save_freq=max(checkpoint_every // n_envs, 1),
-                                  save_path=str(out / "checkpoints"), name_prefix="ppo",
+                                  save_path=str(out / "checkpoints"), name_prefix=algorithm,
                                   save_vecnormalize=True)
     try:
         if remaining > 0:
             model.learn(remaining, callback=callback, progress_bar=progress_bar,
-                        reset_num_timesteps=checkpoint is None, tb_log_name="ppo")
+                        reset_num_timesteps=checkpoint is None, tb_log_name=algorithm)
         model.save(str(out / POLICY_FILE))
         venv.save(str(out / VECNORM_FILE))
     finally:
         venv.close()
     seconds = time.time() - start
-    curve = plot_training_curve(out, env_id)
+    curve = plot_training_curve(out, env_id, algorithm)
     if validation_episodes > 0:
         validation_curve(out, env_id, validation_episodes, kwargs, log=log)
     summary = {"env_id": env_id, "policy": str(out / POLICY_FILE),
@@ -363,9 +417,32 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
                "timesteps": int(model.num_timesteps), "n_envs": n_envs, "seed": seed,
                "seconds": seconds, "env_steps_per_s": int(model.num_timesteps - done) / seconds,
                "threads": threads, "training_curve": str(curve) if curve else None,
-               "tensorboard": tb}
+               "tensorboard": tb, "algorithm": algorithm, "prior": prior}
     (out / "training.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary
+
+
+def algorithm_class(name: str):
+    """The stable-baselines3 class of ``name`` (``"ppo"`` or ``"sac"``)."""
+    from stable_baselines3 import PPO, SAC
+
+    return {"ppo": PPO, "sac": SAC}[name]
+
+
+def _prior_record(env_id: str, env_kwargs: dict, prior: str) -> dict | None:
+    """The prior stored with a policy: ``{"kind": "feedback", "tau": s, "ballast_scale": -}``
+    (the settings at training time, so a later re-tuning does not change the agent), or None."""
+    if prior == "none":
+        return None
+    import gymnasium as gym
+
+    kwargs = {k: v for k, v in env_kwargs.items() if k not in TRAINING_ONLY}
+    env = gym.make(env_id, disable_env_checker=True, **kwargs).unwrapped
+    try:
+        FeedbackPrior(env, {"tau": 1.0, "ballast_scale": 1.0})  # refuses winch environments
+        return {"kind": prior, **feedback_settings(env, env_id)}
+    finally:
+        env.close()
 
 
 def resolve_start_state(env_id: str, env_kwargs: dict) -> list[float]:
@@ -404,7 +481,7 @@ def _has_tensorboard() -> bool:
     return True
 
 
-def plot_training_curve(out: Path, env_id: str) -> Path | None:
+def plot_training_curve(out: Path, env_id: str, algorithm: str = "ppo") -> Path | None:
     """``training_curve.png``: episode cost (−return / steps of a full episode) against
     timesteps from ``monitor.csv``, with a running mean over 10 episodes."""
     path = Path(out) / "monitor.csv"
@@ -429,7 +506,7 @@ def plot_training_curve(out: Path, env_id: str) -> Path | None:
         ax.plot(steps[9:], run, "-", label="running mean (10)")
     ax.set_xlabel("timesteps (control steps)")
     ax.set_ylabel("episode cost per step [-]")
-    ax.set_title(f"PPO on {env_id}")
+    ax.set_title(f"{algorithm.upper()} on {env_id}")
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
@@ -458,9 +535,7 @@ def validation_curve(out: str | Path, env_id: str, episodes: int = 10,
     if (out / POLICY_FILE).exists():
         points.append((-1, out / POLICY_FILE, out / VECNORM_FILE))
     if env_kwargs is None and (out / POLICY_FILE).exists():
-        from stable_baselines3 import PPO
-
-        env_kwargs = getattr(PPO.load(str(out / POLICY_FILE), device="cpu"),
+        env_kwargs = getattr(load_model(out / POLICY_FILE),
                              "floatenv_env_kwargs", None)
     kwargs = {k: v for k, v in (env_kwargs or {}).items() if k not in TRAINING_ONLY}
     env = gym.make(env_id, **kwargs).unwrapped
@@ -479,6 +554,7 @@ def validation_curve(out: str | Path, env_id: str, episodes: int = 10,
             record["policy"].append({"timesteps": model_steps, "cost": cost,
                                      "file": path.name})
             log(f"validation curve {env_id}: {model_steps} steps, cost {cost:.4g}")
+            record["algorithm"] = type(act.model).__name__.lower()
     finally:
         env.close()
     record["policy"].sort(key=lambda r: r["timesteps"])
@@ -489,12 +565,12 @@ def validation_curve(out: str | Path, env_id: str, episodes: int = 10,
 
 def _checkpoints(out: Path) -> list[tuple[Path, Path, int]]:
     found = []
-    for path in (out / "checkpoints").glob("ppo_*_steps.zip"):
-        match = re.fullmatch(r"ppo_(\d+)_steps\.zip", path.name)
-        stats = out / "checkpoints" / f"ppo_vecnormalize_{match.group(1)}_steps.pkl" \
-            if match else None
+    for path in (out / "checkpoints").glob("*_steps.zip"):
+        match = re.fullmatch(r"(ppo|sac)_(\d+)_steps\.zip", path.name)
+        stats = out / "checkpoints" / f"{match.group(1)}_vecnormalize_{match.group(2)}" \
+            f"_steps.pkl" if match else None
         if stats is not None and stats.exists():
-            found.append((path, stats, int(match.group(1))))
+            found.append((path, stats, int(match.group(2))))
     return sorted(found, key=lambda c: c[2])
 
 
@@ -506,7 +582,8 @@ def _plot_validation(out: Path, record: dict) -> None:
 
     fig, ax = plt.subplots(figsize=(6, 3.5))
     steps = [r["timesteps"] for r in record["policy"]]
-    ax.plot(steps, [r["cost"] for r in record["policy"]], "o-", label="PPO checkpoints")
+    label = f"{record.get('algorithm', 'ppo').upper()} checkpoints"
+    ax.plot(steps, [r["cost"] for r in record["policy"]], "o-", label=label)
     styles = {"passive": (":", "0.4"), "best-fixed": ("--", "C3"), "feedback": ("-.", "C2")}
     for kind, cost in record["reference"].items():
         ls, color = styles.get(kind, ("-", "0.6"))
@@ -522,12 +599,20 @@ def _plot_validation(out: Path, record: dict) -> None:
 
 
 # ------------------------------------------------------------------------------ evaluation
+def load_model(path: str | Path):
+    """A saved PPO or SAC model (the class read from the file's own record)."""
+    import zipfile
+
+    with zipfile.ZipFile(path) as archive:
+        data = json.loads(archive.read("data"))
+    module = str(data.get("policy_class", {}).get("__module__", ""))
+    return algorithm_class("sac" if ".sac." in module else "ppo").load(str(path), device="cpu")
+
+
 class LoadedPolicy:
     """A trained policy with its observation normalisation, checked against ``env_id``."""
 
     def __init__(self, path: str | Path, env_id: str, env, stats: Path | None = None) -> None:
-        from stable_baselines3 import PPO
-
         _one_thread()
         path = Path(path)
         if path.is_dir():
@@ -535,10 +620,10 @@ class LoadedPolicy:
         if not path.exists():
             raise ValueError(f"--policy {path}: no such file")
         try:
-            self.model = PPO.load(str(path), device="cpu")
+            self.model = load_model(path)
         except Exception as err:  # zip/pickle errors of a file that is not a policy
-            raise ValueError(f"--policy {path}: not a stable-baselines3 PPO policy ({err})") \
-                from err
+            raise ValueError(f"--policy {path}: not a stable-baselines3 PPO or SAC policy "
+                             f"({err})") from err
         trained = getattr(self.model, "floatenv_env_id", None)
         if trained is not None and trained != env_id:
             raise ValueError(f"--policy {path} was trained on {trained}, not on {env_id}")
@@ -564,6 +649,9 @@ class LoadedPolicy:
         self.start_state = trained_kwargs.get("start_state")
         #: the smallest |action| that ran an actuator in training (0: every command runs it)
         self.min_command = float(trained_kwargs.get("min_command", 0.0))
+        #: the controller the policy's actions are residuals on (floatenv.control.prior)
+        record = getattr(self.model, "floatenv_prior", None)
+        self.prior = FeedbackPrior(env, record) if record else None
 
     def run_episodes_as_trained(self, env, env_kwargs: dict | None = None) -> None:
         """Give ``env`` the actuator settings the policy was trained with — start state and
@@ -580,6 +668,8 @@ class LoadedPolicy:
         x = self.norm.normalize_obs(obs) if self.norm is not None else obs
         action, _ = self.model.predict(x, deterministic=True)
         action = np.clip(action, -1.0, 1.0).astype(np.float32)
+        if self.prior is not None:
+            return with_residual(self.prior(), action)
         if not self.enable_switch:
             return action
         self.enabled = bool(action[-1] > 0.0)

@@ -482,6 +482,11 @@ class PlatformEnv(gym.Env):
         self._update_probe()
         return self._observation(), self._reset_info()
 
+    @property
+    def control_step(self) -> int:
+        """Control steps taken in the current episode (0 right after :meth:`reset`)."""
+        return self._t
+
     def _reset_info(self) -> dict:
         return {"episode_seed": self.episode_seed, "sea_state": self.episode.describe(),
                 "actuators": self.actuators.describe()}

@@ -203,10 +203,17 @@ def make_vector_env(num_envs: int = 1, threads: int | None = None,
 class SB3VecEnv:
     """stable-baselines3 ``VecEnv`` over a :class:`PlatformVectorEnv` (same-step autoreset,
     ``terminal_observation`` in the infos); ``enable_switch``: every sub-environment's action
-    has the enable channel of :mod:`floatenv.envs.switch`."""
+    has the enable channel of :mod:`floatenv.envs.switch`; ``prior``: the actions are
+    residuals on each sub-environment's feedback controller of these settings
+    (:mod:`floatenv.control.prior`)."""
 
-    def __new__(cls, venv: PlatformVectorEnv, enable_switch: bool = False):
+    def __new__(cls, venv: PlatformVectorEnv, enable_switch: bool = False,
+                prior: dict | None = None):
         from stable_baselines3.common.vec_env import VecEnv
+
+        from floatenv.control.prior import FeedbackPrior, with_residual
+
+        priors = [FeedbackPrior(env, prior) for env in venv.envs] if prior else None
 
         class _Adapter(VecEnv):
             def __init__(self) -> None:
@@ -231,6 +238,9 @@ class SB3VecEnv:
                     from floatenv.envs.switch import switched
 
                     actions = np.stack([switched(a) for a in actions])
+                if priors is not None:  # the envs are at the coming step's state
+                    actions = np.stack([with_residual(p(), a) for p, a in zip(priors, actions,
+                                                                             strict=True)])
                 self._actions = actions
 
             def step_wait(self):

@@ -1,0 +1,67 @@
+"""Feedback prior of residual policies: the agent's action is added to a classical controller's.
+
+A residual policy (Silver et al. 2018, *Residual policy learning*, arXiv:1812.06298; Johannink
+et al. 2019, *Residual reinforcement learning for robot control*, ICRA) outputs a correction
+``r`` in [−1, 1]ⁿ to the command of a fixed controller, and the actuators get
+
+    a = clip(a_fb + r, −1, 1),
+
+where ``a_fb`` is the :class:`~floatenv.control.baselines.Feedback` trim controller with the
+environment's tuned filter and gain (``agents/<Env>/feedback_tuning.json``).  A zero residual
+is the feedback baseline exactly, so learning starts from the classical controller's cost and
+searches for what it misses (the lead of the loading changes, the tank limits), instead of
+rediscovering from noise that water goes to the low column.  The environment, its reward and
+its episodes are unchanged: a residual agent is scored as any other policy.
+
+The prior is deterministic and keeps its own state (the filtered inclination), which it
+re-initialises whenever its environment is at the start of an episode
+(:attr:`PlatformEnv.control_step <floatenv.envs.base.PlatformEnv.control_step>` = 0), so it
+works under single environments, vector environments with autoreset, and evaluation alike.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: the priors a policy can be trained on ("none": the policy's action is the command)
+PRIORS = ("none", "feedback")
+
+
+def feedback_settings(env, env_id: str) -> dict:
+    """The tuned trim controller's settings of ``env_id`` (v1: from its tuning record; v0: the
+    v0 defaults): ``{"tau": s, "ballast_scale": -}``."""
+    from floatenv.control.baselines import Feedback, is_loaded, load_or_tune_feedback
+
+    if is_loaded(env):
+        return load_or_tune_feedback(env, env_id)
+    return {"tau": Feedback.tau, "ballast_scale": 0.25}
+
+
+class FeedbackPrior:
+    """The feedback command of one environment at its current state (module docstring).
+
+    ``settings``: the controller's ``{"tau", "ballast_scale"}`` (as stored with a policy)."""
+
+    def __init__(self, env, settings: dict) -> None:
+        from floatenv.control.baselines import Feedback
+
+        if not hasattr(env.actuators, "volumes"):
+            raise ValueError("prior feedback: only the ballast environments have a trim "
+                             f"controller to add a residual to ({type(env).__name__} has "
+                             "winches)")
+        self.env = env
+        self.settings = {"tau": float(settings["tau"]),
+                         "ballast_scale": float(settings["ballast_scale"])}
+        self.controller = Feedback(env, **self.settings)
+
+    def __call__(self) -> np.ndarray:
+        """The controller's command for the coming control step (call once per step)."""
+        if self.env.control_step == 0:  # a new episode (reset overwrites the whole state)
+            self.controller.reset(None, None)
+        return self.controller.act(None, None)
+
+
+def with_residual(prior: np.ndarray, residual: np.ndarray) -> np.ndarray:
+    """The actuators' command: prior plus residual, clipped to [−1, 1] (float32)."""
+    a = np.asarray(prior, np.float32) + np.asarray(residual, np.float32).reshape(-1)
+    return np.clip(a, -1.0, 1.0).astype(np.float32)

@@ -1,0 +1,112 @@
+"""Residual policies on the feedback prior, and SAC, through the real training code path."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import floatenv  # noqa: F401
+from floatenv.control.baselines import Feedback
+from floatenv.control.episodes import run_episode
+from floatenv.control.prior import FeedbackPrior, with_residual
+from floatenv.envs.base import EVAL_SEED_BASE
+from floatenv.training import LoadedPolicy, evaluate, load_config, train
+from tests.test_training import FAST
+
+SETTINGS = {"kind": "feedback", "tau": 20.0, "ballast_scale": 0.25}
+ENV = "floatenv/SparBallast-v0"
+
+
+def test_zero_residual_is_the_feedback_baseline():
+    env = gym.make(ENV, scenario=FAST).unwrapped
+    baseline = Feedback(env, tau=20.0, ballast_scale=0.25)
+    seed = EVAL_SEED_BASE + 7
+    expected = baseline.run(seed)
+    prior = FeedbackPrior(env, SETTINGS)
+    got = run_episode(env, lambda obs, info: with_residual(prior(), np.zeros(1)), seed,
+                      baseline.options(seed))
+    assert got["cost"] == expected["cost"] and got["energy_J"] == expected["energy_J"]
+    assert expected["energy_J"] > 0.0  # the feedback did pump
+
+
+def test_vector_prior_resets_with_each_sub_environment():
+    """Two sub-environments under same-step autoreset, zero residuals, across episode ends:
+    each reward sequence is that of a single environment with the prior."""
+    from floatenv.envs.vector import PlatformVectorEnv, SB3VecEnv
+
+    venv = SB3VecEnv(PlatformVectorEnv(ENV, 2, 1, "same_step", scenario=FAST), prior=SETTINGS)
+    venv.seed(11)
+    venv.reset()
+    n = gym.make(ENV, scenario=FAST).unwrapped.n_steps
+    rewards = np.array([venv.step(np.zeros((2, 1)))[1]
+                        for _ in range(2 * n + 3)])
+    venv.close()
+    for i in range(2):
+        env = gym.make(ENV, scenario=FAST).unwrapped
+        prior = FeedbackPrior(env, SETTINGS)
+        env.reset(seed=11 + i)
+        single = []
+        while len(single) < 2 * n + 3:
+            _, r, term, trunc, _ = env.step(with_residual(prior(), np.zeros(1)))
+            single.append(r)
+            if term or trunc:
+                env.reset()
+        assert np.array_equal(rewards[:, i], np.float32(single))
+
+
+def test_prior_needs_a_ballast_environment():
+    env = gym.make("floatenv/SparTension-v0").unwrapped
+    with pytest.raises(ValueError, match="prior feedback: only the ballast"):
+        FeedbackPrior(env, SETTINGS)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("  algorithm: ppo\n  buffer_size: 1000\n", "not hyperparameters of algorithm ppo"),
+    ("  algorithm: sac\n  n_epochs: 3\n", "not hyperparameters of algorithm sac"),
+    ("  algorithm: a2c\n", "algorithm must be one of ppo, sac"),
+    ("  ent_coef: auto\n", "for PPO"),
+    ("  algorithm: sac\n  ent_coef: autox\n", "'auto' or 'auto_<initial>'"),
+    ("  prior: feedback\n  enable_switch: true\n", "set enable_switch false"),
+    ("  prior: pid\n", "prior must be one of none, feedback"),
+])
+def test_bad_algorithm_settings_name_the_key(tmp_path, text, message):
+    path = tmp_path / "c.yml"
+    path.write_text(f"{ENV}:\n{text}")
+    with pytest.raises(ValueError, match=message):
+        load_config(path, ENV)
+
+
+def test_sac_entry_starts_from_sac_defaults(tmp_path):
+    path = tmp_path / "c.yml"
+    path.write_text(f"{ENV}:\n  algorithm: sac\n")
+    params = load_config(path, ENV)
+    assert (params["batch_size"], params["gamma"], params["ent_coef"]) == (256, 0.99, "auto")
+    assert "n_epochs" not in params and load_config(None, ENV)["algorithm"] == "ppo"
+
+
+def test_sac_residual_trains_loads_and_evaluates(tmp_path):
+    from stable_baselines3 import SAC
+
+    config = tmp_path / "sac.yml"
+    config.write_text(f"{ENV}:\n  algorithm: sac\n  prior: feedback\n  learning_starts: 16\n"
+                      "  batch_size: 16\n  buffer_size: 1000\n  ent_coef: auto_0.1\n"
+                      "  policy_kwargs: dict(net_arch=[16, 16])\n")
+    out = tmp_path / "sac"
+    summary = train(ENV, 64, 2, out, seed=1, config=config, env_kwargs={"scenario": FAST},
+                    progress_bar=False, checkpoint_every=32, validation_episodes=1,
+                    log=lambda m: None)
+    assert summary["algorithm"] == "sac" and summary["prior"]["kind"] == "feedback"
+    assert sorted(p.name for p in (out / "checkpoints").glob("*.zip")) == [
+        "sac_32_steps.zip", "sac_64_steps.zip"]
+    curve = (out / "validation_curve.json").read_text()
+    assert '"algorithm": "sac"' in curve
+    env = gym.make(ENV, scenario=FAST).unwrapped
+    act = LoadedPolicy(out / "policy.zip", ENV, env)
+    assert isinstance(act.model, SAC) and act.prior is not None
+    obs, _ = env.reset(seed=EVAL_SEED_BASE)
+    raw, _ = act.model.predict(act.norm.normalize_obs(obs), deterministic=True)
+    reference = FeedbackPrior(env, SETTINGS)()
+    assert np.array_equal(act(obs), with_residual(reference, np.clip(raw, -1, 1)))
+    result = evaluate(ENV, out / "policy.zip", 1, 0, env_kwargs={"scenario": FAST})
+    assert np.isfinite(result["cost_mean"])
