@@ -1181,10 +1181,13 @@ def build_parser() -> argparse.ArgumentParser:
                         "when --width is at least 320 px)")
     p.set_defaults(func=cmd_render)
 
-    p = sub.add_parser("train", help="train PPO on an environment (stable-baselines3)",
-                       description="PPO with SubprocVecEnv, VecNormalize (saved with the "
-                                   "policy), TensorBoard logs, checkpoints and resume; "
-                                   "hyperparameters from an rl-zoo-style YAML.")
+    p = sub.add_parser("train", help="train PPO or SAC on an environment (stable-baselines3)",
+                       description="PPO (default) or SAC (config key algorithm: sac), "
+                                   "optionally as a residual on the tuned feedback controller "
+                                   "(prior: feedback), on the batched vector env with "
+                                   "VecNormalize (saved with the policy), TensorBoard logs, "
+                                   "checkpoints and resume; hyperparameters from an "
+                                   "rl-zoo-style YAML.")
     _add_env_args(p)
     p.add_argument("--timesteps", type=int, required=True, metavar="N",
                    help="total control steps (all environment copies)")

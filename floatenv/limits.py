@@ -54,6 +54,8 @@ from typing import Any
 
 import numpy as np
 
+from floatenv.checks import reject_unknown
+
 LIMIT_NAMES = ("inclination", "seabed", "deck", "line_break")
 LIMIT_KEYS = ("inclination_deg", "seabed_clearance_m", "deck", "deck_immersion_m",
               "line_breaking_load_N")
@@ -91,10 +93,7 @@ def limits_from_dict(data: Any) -> LimitSpec | None:
     if not isinstance(data, dict):
         raise ValueError(f"limits must be a mapping with keys {', '.join(LIMIT_KEYS)}, got "
                          f"{data!r}")
-    unknown = set(data) - set(LIMIT_KEYS)
-    if unknown:
-        raise ValueError(f"limits: unknown key(s) {sorted(unknown)}; allowed: "
-                         f"{', '.join(LIMIT_KEYS)}")
+    reject_unknown("limits", data, LIMIT_KEYS)
     out: dict[str, Any] = {}
     if "inclination_deg" in data:
         out["inclination_deg"] = _number("inclination_deg", data["inclination_deg"], 1.0, 180.0,

@@ -69,8 +69,7 @@ def quat_rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     q = np.asarray(q, float)
     w, u = q[:, :1], q[:, 1:]
     v = np.asarray(v, float)
-    t = 2.0 * (cross(u, v) if v.ndim == 2 else u[:, [1, 2, 0]] * v[[2, 0, 1]]
-               - u[:, [2, 0, 1]] * v[[1, 2, 0]])
+    t = 2.0 * cross(u, v if v.ndim == 2 else v[None, :])
     return v + w * t + cross(u, t)
 
 

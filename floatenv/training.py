@@ -44,6 +44,7 @@ from typing import Any
 
 import numpy as np
 
+from floatenv.checks import reject_unknown
 from floatenv.control.prior import PRIORS, FeedbackPrior, feedback_settings, with_residual
 from floatenv.envs import check_env_id
 from floatenv.envs.base import EVAL_SEED_BASE
@@ -195,10 +196,7 @@ def check_hyperparams(params: dict[str, Any], env_id: str, where: str = "config"
     """Validate the hyperparameters of ``algorithm`` (default: ``params["algorithm"]`` or PPO):
     types, ranges, the keys of ``normalize``, ``policy_kwargs`` and ``env_kwargs``;
     ValueError names the key and its allowed range."""
-    unknown = set(params) - set(HYPERPARAM_RULES)
-    if unknown:
-        raise ValueError(f"{where} unknown key(s) {', '.join(sorted(map(str, unknown)))}; "
-                         f"allowed: {', '.join(HYPERPARAM_RULES)}")
+    reject_unknown(where, params, HYPERPARAM_RULES)
     algorithm = algorithm or _check_value(where, "algorithm", params.get("algorithm", "ppo"))
     allowed = COMMON_KEYS + ALGORITHM_KEYS[algorithm]
     foreign = set(params) - set(allowed)
@@ -213,10 +211,7 @@ def check_hyperparams(params: dict[str, Any], env_id: str, where: str = "config"
         raise ValueError(f"{where} prior {out['prior']} and enable_switch: a residual on the "
                          "feedback controller has no enable channel; set enable_switch false")
     for key, allowed in (("normalize", NORMALIZE_KEYS), ("policy_kwargs", POLICY_KWARGS)):
-        bad = set(map(str, out.get(key) or {})) - set(allowed)
-        if bad:
-            raise ValueError(f"{where} {key}: unknown key(s) {', '.join(sorted(bad))}; "
-                             f"allowed: {', '.join(allowed)}")
+        reject_unknown(f"{where} {key}", out.get(key) or {}, allowed)
     _check_env_kwargs(out.get("env_kwargs") or {}, env_id, f"{where} env_kwargs")
     return out
 
@@ -232,10 +227,7 @@ def _check_env_kwargs(kwargs: dict, env_id: str, where: str) -> None:
     module, _, cls = ENV_IDS[env_id].partition(":")
     params = inspect.signature(getattr(importlib.import_module(module), cls)).parameters
     allowed = [p for p in params if p not in ("self", "render_mode", "width", "height")]
-    unknown = set(map(str, kwargs)) - set(allowed)
-    if unknown:
-        raise ValueError(f"{where}: unknown key(s) {', '.join(sorted(unknown))}; allowed: "
-                         f"{', '.join(allowed)}")
+    reject_unknown(where, kwargs, allowed)
 
 
 def load_config(path: str | Path | None, env_id: str) -> dict[str, Any]:

@@ -19,6 +19,12 @@ ENVS = ("SparBallast", "SparTension", "SemiBallast", "SemiTension")
 ROWS = (("passive", "baseline_passive.json"), ("best-fixed", "baseline_best-fixed.json"),
         ("feedback", "baseline_feedback.json"), ("oracle-static", "baseline_oracle-static.json"),
         ("oracle-tracking", "baseline_oracle-tracking.json"), ("PPO", "evaluation.json"))
+#: shipped v1 environments (agents/<Env>-v1/) and their rows: the agents are residual policies
+#: on the tuned feedback controller (agents/SemiBallast-v1/TRAINING.md)
+V1_ENVS = ("SemiBallast-v1",)
+V1_ROWS = ROWS + (("SAC", "evaluation_sac.json"),)
+#: the second block of held-out episodes (seeds 1.3e9 + k) of a v1 environment
+BLOCK2 = "block2"
 
 
 def _fmt(value: float, ci: list[float], digits: int = 3) -> str:
@@ -93,9 +99,9 @@ def still_water(env_dir: Path, env_id: str) -> dict | None:
     return out
 
 
-def _records(env_dir: Path) -> dict[str, dict]:
+def _records(env_dir: Path, rows: tuple = ROWS) -> dict[str, dict]:
     recs = {}
-    for row, fname in ROWS:
+    for row, fname in rows:
         path = env_dir / fname
         if path.exists() and path.stat().st_size:  # empty: still being written
             record = json.loads(path.read_text())
@@ -108,13 +114,14 @@ def readme_tables(agents: Path) -> str:
     """Compact per-environment tables for the README: cost, heave RMS, pitch RMS and energy
     with their 95 % intervals (``python -m floatenv.control.results agents --readme``)."""
     lines = []
-    for name in ENVS:
-        recs = _records(agents / name)
+    for name, rows in [(n, V1_ROWS) for n in V1_ENVS] + [(n, ROWS) for n in ENVS]:
+        recs = _records(agents / name, rows)
         if not recs:
             continue
-        lines += [f"**{name}**", "", "| controller | cost | heave RMS [m] | pitch RMS [°] | "
+        label = name if name.endswith("-v1") else f"{name}-v0"
+        lines += [f"**{label}**", "", "| controller | cost | heave RMS [m] | pitch RMS [°] | "
                   "energy [MJ] |", "|---|---|---|---|---|"]
-        for row, _ in ROWS:
+        for row, _ in rows:
             r = recs.get(row)
             if r is None:
                 continue
@@ -222,6 +229,8 @@ def table(agents: Path) -> str:
                       f"actuator {sw.get('median_abs_action', 'not recorded')}"
                       + (f", actuators enabled in {100 * sw['enabled_fraction']:.0f} % of the "
                          f"control steps" if "enabled_fraction" in sw else "") + ".", ""]
+    for name in V1_ENVS:
+        lines += v1_section(agents / name, f"floatenv/{name}")
     bench = agents / "bench.json"
     if bench.exists():
         data = json.loads(bench.read_text())
@@ -237,6 +246,103 @@ def table(agents: Path) -> str:
                          f"{r['ratio']:.4f} | {r['simulated_seconds_per_s']:.1f} |")
         lines.append("")
     return "\n".join(lines) + "\n"
+
+
+def _pct(pair: tuple | None) -> str:
+    if pair is None:
+        return "—"
+    return f"{100 * pair[0]:+.1f} % [{100 * pair[1][0]:+.1f}, {100 * pair[1][1]:+.1f}]"
+
+
+def v1_table(recs: dict[str, dict]) -> list[str]:
+    """Rows of a v1 table: cost, paired change against best-fixed (mean of the differences
+    over the mean best-fixed cost, as the headroom study), RMS, energy, early ends."""
+    from floatenv.control.headroom import paired_of_means
+
+    bf = recs.get("best-fixed")
+    lines = ["| controller | episodes | cost | vs best-fixed (paired) | heave RMS [m] | "
+             "pitch RMS [°] | energy [MJ] | early ends |", "|---|---|---|---|---|---|---|---|"]
+    for row, _ in V1_ROWS:
+        r = recs.get(row)
+        if r is None:
+            continue
+        pair = paired_of_means(r, bf) if bf and row != "best-fixed" else None
+        lines.append(f"| {row} | {r['episodes']} | {_fixed(r['cost_mean'], r['cost_ci95'], 3)} "
+                     f"| {_pct(pair)} | {r['heave_rms_m']:.3f} | "
+                     f"{math.degrees(r['pitch_rms_rad']):.2f} | {r['energy_J'] / 1e6:.1f} | "
+                     f"{r['terminated_episodes']} |")
+    return lines + [""]
+
+
+def v1_targets(recs: dict[str, dict], agent: str) -> str | None:
+    """Issue 15's targets for ``agent`` (PPO or SAC) on these records: ≥ 15 % below
+    best-fixed, not worse than tuned feedback, ≥ 70 % of oracle-tracking's gain, and the
+    physical reduction (heave and pitch RMS)."""
+    from floatenv.control.headroom import paired_of_means
+
+    a, bf, fb, ot = (recs.get(k) for k in (agent, "best-fixed", "feedback", "oracle-tracking"))
+    if not (a and bf):
+        return None
+    vs_bf = paired_of_means(a, bf)
+    text = [f"{agent} vs best-fixed {_pct(vs_bf)} (target ≤ −15 %: "
+            f"{'met' if vs_bf and vs_bf[0] <= -0.15 and vs_bf[1][1] < 0 else 'not met'})"]
+    if fb:
+        vs_fb = paired_of_means(a, fb)
+        text.append(f"vs tuned feedback {_pct(vs_fb)} (not worse: "
+                    f"{'met' if vs_fb and vs_fb[0] <= 0 else 'not met'})")
+    if ot:
+        shared = {e["seed"] for e in ot["per_episode"]} & {e["seed"] for e in a["per_episode"]}
+        mean = {k: sum(e["cost"] for e in r["per_episode"] if e["seed"] in shared) / len(shared)
+                for k, r in (("a", a), ("bf", bf), ("ot", ot))} if shared else None
+        if mean and mean["bf"] > mean["ot"]:
+            share = (mean["bf"] - mean["a"]) / (mean["bf"] - mean["ot"])
+            text.append(f"captures {100 * share:.0f} % of oracle-tracking's gain on the "
+                        f"{len(shared)} episodes they share (target ≥ 70 %: "
+                        f"{'met' if share >= 0.7 else 'not met'})")
+    text.append(f"heave RMS {a['heave_rms_m']:.3f} m vs {bf['heave_rms_m']:.3f} m, pitch RMS "
+                f"{math.degrees(a['pitch_rms_rad']):.2f}° vs "
+                f"{math.degrees(bf['pitch_rms_rad']):.2f}° (best-fixed)")
+    return "; ".join(text) + "."
+
+
+def v1_section(env_dir: Path, env_id: str) -> list[str]:
+    """RESULTS.md section of a shipped v1 environment: the held-out table, the second block,
+    the targets, the training runs and the still-water check."""
+    recs = _records(env_dir, V1_ROWS)
+    if not recs:
+        return []
+    lines = [f"## {env_id} (held-out episodes, seeds 1e9 + k)", ""] + v1_table(recs)
+    for agent in ("PPO", "SAC"):
+        text = v1_targets(recs, agent)
+        if text:
+            lines += [text, ""]
+    block = _records(env_dir / BLOCK2, V1_ROWS)
+    if block:
+        lines += ["Second block of held-out episodes (seeds 1.3e9 + k; used by no choice):", ""]
+        lines += v1_table(block)
+        for agent in ("PPO", "SAC"):
+            text = v1_targets(block, agent)
+            if text:
+                lines += [text, ""]
+    runs = env_dir / "runs.json"
+    if runs.exists():
+        lines += ["Training runs (agents/" + env_dir.name + "/TRAINING.md: the rule that "
+                  "picked the shipped seed was declared before the runs):", "",
+                  "| run | steps | final validation cost | flat over the last 30 % | "
+                  "env steps/s | ships |", "|---|---|---|---|---|---|"]
+        for r in json.loads(runs.read_text())["runs"]:
+            lines.append(f"| {r['run']} | {r['timesteps']} | {r['final_cost']:.4f} | "
+                         f"{r['flat']} | {r['env_steps_per_s']:.0f} | "
+                         f"{'yes' if r.get('ships') else ''} |")
+        lines.append("")
+    sw = still_water(env_dir, env_id) if (env_dir / "policy.zip").exists() else None
+    if sw:
+        lines += [f"Still water, no wind, trained agent from the nominal design: largest heave "
+                  f"{sw['max_heave_m']:.3g} m, largest inclination "
+                  f"{math.degrees(sw['max_tilt_rad']):.3g}°, actuator energy "
+                  f"{sw['energy_J']:.3g} J, median |action| per pump "
+                  f"{sw.get('median_abs_action')}.", ""]
+    return lines
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -29,6 +29,9 @@ has a design (the 1:100 spar is the fast development case).  See :mod:`floatenv.
 
 from __future__ import annotations
 
+import re
+import warnings
+
 ENV_IDS = {
     "floatenv/SparBallast-v0": "floatenv.envs.spar_ballast:SparBallastEnv",
     "floatenv/SemiBallast-v0": "floatenv.envs.semi_ballast:SemiBallastEnv",
@@ -59,6 +62,12 @@ def register_envs() -> None:
         if env_id not in gym.registry:
             gym.register(id=env_id, entry_point=entry, disable_env_checker=False,
                          vector_entry_point=partial(_make_vector_env, env_id=env_id))
+    # Gymnasium advises moving from v0 to the newest version; where that version does not
+    # ship (NOT_SHIPPED) the advice is wrong, and v0 stays the environment to use
+    for env_id in NOT_SHIPPED:
+        old = re.escape(env_id.rsplit("-v", 1)[0] + "-v0")
+        warnings.filterwarnings("ignore", message=f".*The environment {old} is out of date",
+                                category=DeprecationWarning)
 
 
 def _make_vector_env(env_id: str, **kwargs):

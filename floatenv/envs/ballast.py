@@ -242,8 +242,10 @@ class BallastSystem:
                 level[p.source] - level[p.target]
             power += RHO_SEAWATER * GRAVITY * (max(rise, 0.0) + d.head_loss) * abs(q[k])
         self._power = power / d.efficiency
-        self.volumes = np.clip(new, 0.0, self.capacity)
-        self.apply_mass()
+        new = np.clip(new, 0.0, self.capacity)
+        if not np.array_equal(new, self.volumes):  # the pumps ran: new mass properties
+            self.volumes = new
+            self.apply_mass()
         self.lines.start_block()
         return None
 

@@ -62,6 +62,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from floatenv.checks import reject_unknown
 from floatenv.constants import GRAVITY
 from floatenv.waves.sea import MAX_SIGNIFICANT_STEEPNESS
 
@@ -154,10 +155,7 @@ def check_sea_values(values: dict[str, Any]) -> dict[str, float]:
     if not isinstance(values, dict):
         raise ValueError(f"sea_state must be a dict with keys {', '.join(SEA_KEYS)}, "
                          f"got {type(values).__name__}")
-    unknown = set(values) - set(SEA_KEYS)
-    if unknown:
-        raise ValueError(f"sea_state: unknown key(s) {', '.join(sorted(unknown))}; allowed: "
-                         f"{', '.join(SEA_KEYS)}")
+    reject_unknown("sea_state", values, SEA_KEYS)
     out: dict[str, float] = {}
     for key, value in values.items():
         try:
@@ -318,6 +316,7 @@ class PlatformEnv(gym.Env):
         self._tilt_filtered = np.zeros(2)
         tau = TILT_FILTER_PERIODS * float(np.mean(sc.ranges.tp))
         self._tilt_alpha = min(self.dt / tau, 1.0)
+        self._filter_weights: dict[int, tuple] = {}
         self._renderer = None
         self._frame_hook = None
         self.episode: EpisodeSea | None = None
@@ -426,10 +425,7 @@ class PlatformEnv(gym.Env):
             raise ValueError(f"seed must be None or an integer in [0, 2**63), got {seed!r}")
         super().reset(seed=seed)
         options = dict(options or {})
-        unknown = set(options) - set(OPTION_KEYS)
-        if unknown:
-            raise ValueError(f"reset options: unknown key(s) {', '.join(sorted(unknown))}; "
-                             f"allowed: {', '.join(OPTION_KEYS)}")
+        reject_unknown("reset options", options, OPTION_KEYS)
         given = dict(self._pinned or {})
         if "sea_state" in options:
             given.update(check_sea_values(options["sea_state"]))
@@ -604,9 +600,9 @@ class PlatformEnv(gym.Env):
         the filtered inclination follows them."""
         history = self.sim.history(steps)
         motions, tensions = history.motions, history.tendon_tension
-        finite = np.all(np.isfinite(motions), axis=1) & np.all(np.isfinite(tensions), axis=1)
         reason = None
-        if not finite.all():
+        if not math.isfinite(motions.sum() + tensions.sum()):  # the rows only when needed
+            finite = np.all(np.isfinite(motions), axis=1) & np.all(np.isfinite(tensions), axis=1)
             reason = "diverged"
             keep = int(np.argmin(finite))
             motions, tensions = motions[:keep], tensions[:keep]
@@ -616,14 +612,16 @@ class PlatformEnv(gym.Env):
     def _filter_tilt(self, tilt: np.ndarray) -> None:
         """First-order low pass of roll and pitch, one update per physics step:
         f ← f + α (x − f) (as an inclinometer's filter)."""
-        if len(tilt) == 0:
+        n = len(tilt)
+        if n == 0:
             return
-        from scipy.signal import lfilter
-
-        a = self._tilt_alpha
-        out, _ = lfilter([a], [1.0, a - 1.0], tilt, axis=0,
-                         zi=((1.0 - a) * self._tilt_filtered)[None, :])
-        self._tilt_filtered = out[-1].copy()
+        # closed form of n updates: f_n = (1 − α)ⁿ f_0 + Σ_k α (1 − α)^(n−1−k) x_k
+        weights = self._filter_weights.get(n)
+        if weights is None:
+            a = self._tilt_alpha
+            weights = (a * (1.0 - a) ** np.arange(n - 1, -1, -1), (1.0 - a) ** n)
+            self._filter_weights[n] = weights
+        self._tilt_filtered = weights[1] * self._tilt_filtered + weights[0] @ tilt
 
     def _check_limits(self, motions: np.ndarray, tensions: np.ndarray) -> tuple[int, str | None]:
         """The samples of a block that count (up to and including the first beyond a limit)
@@ -649,9 +647,11 @@ class PlatformEnv(gym.Env):
         from floatenv.forcemodel import ramp as start_up
 
         sea = self.sim.sea
-        ramp = np.array([start_up(t, self.sim.ramp_time) for t in times])
         if sea.n_components == 0:
             return np.zeros(len(times))
+        if times.min() >= self.sim.ramp_time:  # after the start-up: factor 1
+            return sea.time_series(0.0, 0.0, times)
+        ramp = np.array([start_up(t, self.sim.ramp_time) for t in times])
         return ramp * sea.time_series(0.0, 0.0, times)
 
     def _update_probe(self) -> None:

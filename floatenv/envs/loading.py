@@ -49,6 +49,7 @@ from typing import Any
 
 import numpy as np
 
+from floatenv.checks import reject_unknown
 from floatenv.constants import GRAVITY
 from floatenv.waves.sea import MAX_SIGNIFICANT_STEEPNESS
 
@@ -222,10 +223,7 @@ def check_loading_options(options: dict, duration: float) -> dict:
         if not isinstance(given, dict):
             raise ValueError(f"option {group} must be a dict with keys {', '.join(keys)}, got "
                              f"{type(given).__name__}")
-        unknown = set(given) - set(keys)
-        if unknown:
-            raise ValueError(f"option {group}: unknown key(s) {', '.join(sorted(unknown))}; "
-                             f"allowed: {', '.join(keys)}")
+        reject_unknown(f"option {group}", given, keys)
         checked = {}
         for key, value in given.items():
             low, high, unit = keys[key]

@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from floatenv.checks import reject_unknown
 from floatenv.constants import GRAVITY, RHO_SEAWATER
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
@@ -169,10 +170,7 @@ def damping_matrix(entry: dict | None, name: str) -> np.ndarray:
 
 
 def _build(cls: type, entry: dict, where: str) -> Any:
-    allowed = {f.name for f in fields(cls)}
-    unknown = set(entry) - allowed
-    if unknown:
-        raise ValueError(f"{where}: unknown key(s) {sorted(unknown)}; allowed: {sorted(allowed)}")
+    reject_unknown(where, entry, {f.name for f in fields(cls)})
     return cls(**entry)
 
 
@@ -180,18 +178,13 @@ def spec_from_dict(data: dict) -> HydroSpec:
     """Validate a sidecar dictionary and build a :class:`HydroSpec`."""
     allowed = {"body", "members", "plates", "hydrostatics_geoms", "damping", "stiffness",
                "settings", "n_columns"} | set(PLATFORM_KEYS) | {"limits"}
-    unknown = set(data) - allowed
-    if unknown:
-        raise ValueError(f"sidecar: unknown key(s) {sorted(unknown)}; allowed: {sorted(allowed)}")
+    reject_unknown("sidecar", data, allowed)
     if "body" not in data or "members" not in data:
         raise ValueError("sidecar: 'body' and 'members' are required")
     members = tuple(_build(MemberSpec, m, "members") for m in data["members"])
     plates = tuple(_build(PlateSpec, p, "plates") for p in data.get("plates", []))
     damping = data.get("damping", {}) or {}
-    bad = set(damping) - {"linear", "quadratic", "ratios"}
-    if bad:
-        raise ValueError(f"damping: unknown key(s) {sorted(bad)}; allowed: linear, quadratic, "
-                         f"ratios")
+    reject_unknown("damping", damping, ("linear", "quadratic", "ratios"))
     geoms = tuple(data.get("hydrostatics_geoms", [m.geom for m in members]))
     return HydroSpec(
         body=data["body"],
@@ -380,9 +373,7 @@ def _number(entry: dict, key: str, where: str, low: float, high: float,
 def _keys(entry: Any, allowed: set[str], where: str) -> dict:
     if not isinstance(entry, dict):
         raise ValueError(f"{where} must be a mapping, got {entry!r}")
-    unknown = set(entry) - allowed
-    if unknown:
-        raise ValueError(f"{where}: unknown key(s) {sorted(unknown)}; allowed: {sorted(allowed)}")
+    reject_unknown(where, entry, allowed)
     return entry
 
 
