@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Rebuild everything in agents/: PPO training (sequential; n_envs copies from ppo.yml), the five
 # baselines and the PPO evaluation on 30 held-out episodes (seed 0: episode seeds 1e9 … 1e9+29),
-# the results table agents/RESULTS.md.  Usage: agents/reproduce.sh [train|baselines|evaluate|table]
+# the results table agents/RESULTS.md.  Usage: agents/reproduce.sh [train|baselines|evaluate|table|v1]
+# v1: SemiBallast-v1 as in agents/SemiBallast-v1/TRAINING.md (3 PPO seeds and SAC, residuals on the
+# tuned feedback, 4 copies each; the held-out and second-block records; not part of "all")
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=.venv/bin
@@ -32,6 +34,33 @@ if [[ $step == all || $step == evaluate ]]; then
   for e in $ENVS; do
     $BIN/floatenv evaluate floatenv/$e-v0 --policy agents/$e/policy.zip --episodes $EPISODES \
       --seed 0 --json > agents/$e/evaluation.json
+  done
+fi
+if [[ $step == v1 ]]; then
+  E=floatenv/SemiBallast-v1
+  D=agents/SemiBallast-v1
+  R=${RUNS:-runs/SemiBallast-v1}
+  for seed in 0 1 2; do
+    $BIN/floatenv train $E --config $D/ppo.yml --timesteps 300000 --n-envs 4 --threads 1 \
+      --seed $seed --out $R/ppo_s$seed --checkpoint-every 60000 --validation-episodes 10 --no-progress
+  done
+  $BIN/floatenv train $E --config $D/sac.yml --timesteps 200000 --n-envs 4 --threads 1 \
+    --seed 0 --out $R/sac_s0 --checkpoint-every 50000 --validation-episodes 10 --no-progress
+  $BIN/python -m floatenv.control.runs $R $D   # picks the seed by the declared rule, copies it
+  $BIN/floatenv evaluate $E --policy $D/policy.zip --episodes 100 --seed 0 --json > $D/evaluation.json
+  $BIN/floatenv evaluate $E --policy $D/sac/policy.zip --episodes 100 --seed 0 --json \
+    > $D/evaluation_sac.json
+  mkdir -p $D/block2
+  $BIN/floatenv evaluate $E --policy $D/policy.zip --episodes 50 --seed 300000000 --json \
+    > $D/block2/evaluation.json
+  for kind in passive best-fixed feedback oracle-tracking; do
+    $BIN/floatenv baseline $E --kind $kind --episodes 100 --seed 0 --json > $D/baseline_$kind.json
+  done  # oracle-static: 20 episodes (it optimises every episode: ≈ 5 episodes' cost each)
+  $BIN/floatenv baseline $E --kind oracle-static --episodes 20 --seed 0 --json \
+    > $D/baseline_oracle-static.json
+  for kind in best-fixed feedback oracle-tracking; do
+    $BIN/floatenv baseline $E --kind $kind --episodes 50 --seed 300000000 --json \
+      > $D/block2/baseline_$kind.json
   done
 fi
 if [[ $step == all || $step == table ]]; then

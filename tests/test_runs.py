@@ -1,0 +1,44 @@
+"""The declared shipping rule of trained runs (floatenv.control.runs)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from floatenv.control.runs import ship
+
+
+def _run(root, name, algorithm, seed, curve):
+    d = root / name
+    d.mkdir()
+    points = [{"timesteps": n, "cost": c, "file": f"{algorithm}_{n}_steps.zip"}
+              for n, c in curve[:-1]]
+    points.append({"timesteps": curve[-1][0], "cost": curve[-1][1], "file": "policy.zip"})
+    (d / "validation_curve.json").write_text(json.dumps(
+        {"policy": points, "reference": {"feedback": 0.14}}))
+    (d / "training.json").write_text(json.dumps(
+        {"algorithm": algorithm, "seed": seed, "env_steps_per_s": 70.0}))
+    (d / "policy.zip").write_bytes(name.encode())
+
+
+def test_the_lowest_final_cost_ships_and_flatness_is_measured(tmp_path):
+    runs, agent = tmp_path / "runs", tmp_path / "agent"
+    runs.mkdir()
+    # seed 1 has the best checkpoint (0.05) but not the best final policy: seed 2 ships
+    _run(runs, "ppo_s1", "ppo", 1, [(100, 0.2), (250, 0.05), (300, 0.13)])
+    _run(runs, "ppo_s2", "ppo", 2, [(100, 0.2), (200, 0.121), (300, 0.12)])
+    _run(runs, "sac_s0", "sac", 0, [(100, 0.3), (200, 0.2)])
+    record = ship(runs, agent)
+    by_name = {r["run"]: r for r in record["runs"]}
+    assert by_name["ppo_s2"].get("ships") and not by_name["ppo_s1"].get("ships")
+    assert by_name["ppo_s2"]["flat"].startswith("yes")  # 0.121 vs 0.12: within 2 %
+    assert by_name["ppo_s1"]["flat"].startswith("no")
+    assert (agent / "policy.zip").read_bytes() == b"ppo_s2"
+    assert (agent / "sac" / "policy.zip").read_bytes() == b"sac_s0"
+    assert json.loads((agent / "runs.json").read_text())["runs"]
+
+
+def test_no_runs_is_an_error(tmp_path):
+    with pytest.raises(ValueError, match="no training run"):
+        ship(tmp_path, tmp_path / "agent")
