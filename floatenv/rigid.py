@@ -74,12 +74,19 @@ def quat_rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 
 def rotation_vectors(quats: np.ndarray, quat_ref: np.ndarray) -> np.ndarray:
-    """:func:`rotation_vector` of many orientations (N, 4) against one reference: (N, 3) [rad]."""
-    w, x, y, z = np.asarray(quat_ref, float)
-    # q ⊗ conj(ref) = R q, R the right-multiplication matrix of conj(ref): one matmul
-    right = np.array([[w, x, y, z], [-x, w, -z, y], [-y, z, w, -x], [-z, -y, x, w]])
-    rel = np.asarray(quats, float) @ right.T
-    vec = rel[:, 1:] * np.sign(rel[:, :1] + (rel[:, :1] == 0))  # the w >= 0 half
-    s = np.sqrt(np.einsum("ij,ij->i", vec, vec))
-    scale = 2.0 * np.arctan2(s, np.abs(rel[:, 0])) / np.maximum(s, 1e-300)
+    """:func:`rotation_vector` of many orientations (N, 4) against one reference (4,) or one
+    per row (N, 4): (N, 3) [rad].  Element-wise only (no matrix products), so a row's result
+    does not depend on how many rows are computed together."""
+    q = np.asarray(quats, float)
+    r = np.asarray(quat_ref, float)
+    qw, qx, qy, qz = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    rw, rx, ry, rz = r[..., 0], r[..., 1], r[..., 2], r[..., 3]
+    # q ⊗ conj(r)
+    w = qw * rw + qx * rx + qy * ry + qz * rz
+    vec = np.stack([qx * rw - qw * rx - qy * rz + qz * ry,
+                    qy * rw - qw * ry + qx * rz - qz * rx,
+                    qz * rw - qw * rz - qx * ry + qy * rx], axis=1)
+    vec *= np.where(w < 0.0, -1.0, 1.0)[:, None]  # the w >= 0 half
+    s = np.sqrt(vec[:, 0] ** 2 + vec[:, 1] ** 2 + vec[:, 2] ** 2)
+    scale = 2.0 * np.arctan2(s, np.abs(w)) / np.maximum(s, 1e-300)
     return np.where(s < 1e-14, 2.0, scale)[:, None] * vec

@@ -490,21 +490,7 @@ class Simulation:
     def history(self, last: int | None = None) -> History:
         """The last ``last`` (default all kept) physics steps' motions and tendon tensions,
         oldest first, each at the start of its step (see :class:`History`)."""
-        if last is None:
-            last = self._args[-1]
-        table, col = self._history_table(last)
-        pos, quat = table[:, col["floatenv/body_pos"]], table[:, col["floatenv/body_quat"]]
-        point = pos + quat_rotate(quat, self.motion_point)
-        motions = np.hstack([point - self._ref_point, rotation_vectors(quat, self._ref_quat)])
-        names = self.built.lines
-        if not names:
-            return History(table[:, 0], motions, np.zeros((last, 0)))
-        length = table[:, [col[f"floatenv/tendon_length/{k}"].start for k in names]]
-        rate = table[:, [col[f"floatenv/tendon_velocity/{k}"].start for k in names]]
-        m, ids = self.model, self.line_ids
-        stretch = length - m.tendon_lengthspring[ids, 1]
-        taut = np.maximum(m.tendon_stiffness[ids] * stretch + m.tendon_damping[ids] * rate, 0.0)
-        return History(table[:, 0], motions, np.where(stretch > 0.0, taut, 0.0))
+        return histories([self], self._args[-1] if last is None else last)[0]
 
     def check_state(self) -> None:
         """Raise :class:`SimulationDiverged` if the state is non-finite or runs away (MuJoCo
@@ -639,6 +625,38 @@ class Simulation:
         if not getattr(self, "_closed", True):
             native.unbind(self.model, self.data)
             self._closed = True
+
+
+def histories(sims: Sequence[Simulation], last: int) -> list[History]:
+    """:meth:`Simulation.history` of several simulations of one model layout (the rows of a
+    vector environment) in one pass: a gather per simulation, then the rotations and tendon
+    tensions of all rows together, element-wise, so each result equals, bit for bit, that
+    simulation's own ``history(last)``."""
+    tables = [sim._history_table(last) for sim in sims]
+    col = tables[0][1]
+    table = np.concatenate([t for t, _ in tables]) if len(sims) > 1 else tables[0][0]
+
+    def rows(values) -> np.ndarray:  # one value per simulation → one per history row
+        return np.repeat(np.asarray(values, float), last, axis=0)
+
+    pos, quat = table[:, col["floatenv/body_pos"]], table[:, col["floatenv/body_quat"]]
+    point = pos + quat_rotate(quat, rows([sim.motion_point for sim in sims]))
+    motions = np.hstack([point - rows([sim._ref_point for sim in sims]),
+                         rotation_vectors(quat, rows([sim._ref_quat for sim in sims]))])
+    names = sims[0].built.lines
+    if names:
+        length = table[:, [col[f"floatenv/tendon_length/{k}"].start for k in names]]
+        rate = table[:, [col[f"floatenv/tendon_velocity/{k}"].start for k in names]]
+        rest, stiffness, damping = (rows([getattr(sim.model, key)[sim.line_ids] for sim in sims])
+                                    for key in ("tendon_lengthspring", "tendon_stiffness",
+                                                "tendon_damping"))
+        stretch = length - rest[:, :, 1]
+        taut = np.maximum(stiffness * stretch + damping * rate, 0.0)
+        tension = np.where(stretch > 0.0, taut, 0.0)
+    else:
+        tension = np.zeros((len(table), 0))
+    return [History(table[k * last:(k + 1) * last, 0], motions[k * last:(k + 1) * last],
+                    tension[k * last:(k + 1) * last]) for k in range(len(sims))]
 
 
 def natural_periods(mass: np.ndarray, stiffness: np.ndarray) -> np.ndarray:

@@ -139,3 +139,38 @@ def test_vector_rows_run_the_native_plugin():
     assert mujoco.mj_stateSize(venv.envs[0].sim.model, mujoco.mjtState.mjSTATE_INTEGRATION) \
         == venv._batch.state.shape[1]
     venv.close()
+
+
+def test_histories_of_many_rows_equal_each_simulations_own():
+    """floatenv.simulation.histories (the vector env's one pass over all rows) gives each
+    simulation's own history bit for bit, with different equilibria and winch lengths."""
+    from floatenv.simulation import histories
+
+    envs = [gym.make("floatenv/SparTension-v0").unwrapped for _ in range(3)]
+    for k, env in enumerate(envs):
+        env.reset(seed=20 + k)
+        for _ in range(3):
+            env.step(np.full(env.action_space.shape, 0.3 * (k - 1), np.float32))
+    together = histories([env.sim for env in envs], envs[0].substeps)
+    for env, h in zip(envs, together, strict=True):
+        alone = env.sim.history(env.substeps)
+        for a, b in ((h.time, alone.time), (h.motions, alone.motions),
+                     (h.tendon_tension, alone.tendon_tension)):
+            np.testing.assert_array_equal(a, b)
+    assert together[0].tendon_tension.shape == (envs[0].substeps, 3)
+    assert not np.array_equal(together[0].motions, together[2].motions)
+
+
+def test_rotation_vectors_per_row_reference():
+    from floatenv.rigid import rotation_vector, rotation_vectors
+
+    rng = np.random.default_rng(4)
+    q = rng.normal(size=(50, 4))
+    q /= np.linalg.norm(q, axis=1)[:, None]
+    ref = rng.normal(size=(50, 4))
+    ref /= np.linalg.norm(ref, axis=1)[:, None]
+    rows = rotation_vectors(q, ref)
+    for k in range(50):
+        np.testing.assert_allclose(rows[k], rotation_vector(q[k], ref[k]), atol=1e-12)
+    np.testing.assert_array_equal(rotation_vectors(q, ref[0]),
+                                  rotation_vectors(q, np.tile(ref[0], (50, 1))))

@@ -514,15 +514,16 @@ class PlatformEnv(gym.Env):
         self._apply_wind()
         return reason
 
-    def end_step(self, reason: str | None, diverged: str | None):
+    def end_step(self, reason: str | None, diverged: str | None, history=None):
         """The control-step work after the physics (``reason`` from :meth:`begin_step`,
-        ``diverged`` from the physics): costs, limits, observation; the Gymnasium step
-        tuple."""
+        ``diverged`` from the physics, ``history`` the block's
+        :class:`~floatenv.simulation.History` if already read, as the vector env does for all
+        its rows at once): costs, limits, observation; the Gymnasium step tuple."""
         sums = np.zeros(3)
         energy = 0.0
         n = 0
         if reason is None:
-            motions, tensions, bad = self._block_history(self.substeps)
+            motions, tensions, bad = self._block_history(self.substeps, history)
             n, limit = self._check_limits(motions, tensions)
             reason = limit or bad or diverged  # the first cause: a limit crossed in the block
             m = motions[:n]
@@ -593,12 +594,13 @@ class PlatformEnv(gym.Env):
             return getattr(err, "limit", "diverged")
         return None
 
-    def _block_history(self, steps: int) -> tuple[np.ndarray, np.ndarray, str | None]:
+    def _block_history(self, steps: int, history=None
+                       ) -> tuple[np.ndarray, np.ndarray, str | None]:
         """The motions (steps, 6) and tendon-line tensions (steps, L) of the last ``steps``
         physics steps, each at the state it started from (MuJoCo's sensor history: the first
         is the previous block's end state), cut at a non-finite one (then ``"diverged"``);
         the filtered inclination follows them."""
-        history = self.sim.history(steps)
+        history = self.sim.history(steps) if history is None else history
         motions, tensions = history.motions, history.tendon_tension
         reason = None
         if not math.isfinite(motions.sum() + tensions.sum()):  # the rows only when needed

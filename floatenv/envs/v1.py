@@ -181,8 +181,8 @@ class LoadedPlatformEnv(PlatformEnv):
                 self.sim.set_sea(self._sea(0.0))
         return super().begin_step(action)
 
-    def end_step(self, reason: str | None, diverged: str | None):
-        obs, reward, terminated, truncated, info = super().end_step(reason, diverged)
+    def end_step(self, reason: str | None, diverged: str | None, history=None):
+        obs, reward, terminated, truncated, info = super().end_step(reason, diverged, history)
         s, k = self.episode.loading.schedule, min(self._t - 1, self.n_steps - 1)
         info["wind_speed_m_s"] = float(s.speed[k])
         info["wind_direction_rad"] = float(s.direction[k])

@@ -30,6 +30,7 @@ from gymnasium.vector.utils import batch_space, concatenate, create_empty_array
 from mujoco import batch as mj_batch
 
 from floatenv.envs import check_env_id
+from floatenv.simulation import histories
 
 _STATE = mujoco.mjtState.mjSTATE_INTEGRATION
 AUTORESET_MODES = {"next_step": AutoresetMode.NEXT_STEP, "same_step": AutoresetMode.SAME_STEP}
@@ -119,9 +120,13 @@ class PlatformVectorEnv(VectorEnv):
             reasons[i] = self.envs[i].begin_step(actions[i])
         running = [i for i in stepping if reasons[i] is None]
         diverged = self._physics(running)
+        # the block histories of all rows in one pass (floatenv.simulation.histories)
+        blocks = dict(zip(running, histories([self.envs[i].sim for i in running],
+                                             self.envs[0].substeps), strict=True)) \
+            if running else {}
         for i in stepping:
             obs, rewards[i], terminated[i], truncated[i], info = self.envs[i].end_step(
-                reasons[i], diverged.get(i))
+                reasons[i], diverged.get(i), blocks.get(i))
             if self._same_step and (terminated[i] or truncated[i]):
                 info = dict(info, final_obs=obs)
                 obs, reset_info = self.envs[i].reset()
