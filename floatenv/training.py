@@ -1,7 +1,10 @@
-"""PPO training and evaluation of the floatenv environments (stable-baselines3).
+"""PPO and SAC training and evaluation of the floatenv environments (stable-baselines3).
 
-``train`` runs PPO on ``n_envs`` copies of an environment (a batched vector environment,
-:mod:`floatenv.envs.vector`: their physics on ``threads`` MuJoCo threads) under ``VecMonitor``
+``train`` runs PPO (or SAC: ``algorithm: sac`` in the config, with SAC's own hyperparameters —
+``buffer_size``, ``learning_starts``, ``tau``, ``train_freq``, ``gradient_steps``, ``ent_coef``
+"auto" — and SB3's defaults for the rest) on ``n_envs`` copies of an environment (a batched
+vector environment, :mod:`floatenv.envs.vector`: their physics on ``threads`` MuJoCo threads)
+under ``VecMonitor``
 and ``VecNormalize`` (observations and rewards), with throughput on the progress bar, TensorBoard
 logs (``tb/``), checkpoints with their normalisation statistics (``checkpoints/``), resume from
 the newest checkpoint, a progress bar, and hyperparameters from an rl-zoo-style YAML
@@ -27,7 +30,10 @@ actuators' dead band) travels with the policy the same way.  ``enable_switch: tr
 a policy with one more action channel that runs or holds all actuators
 (:mod:`floatenv.envs.switch`); it is stored with the policy, and :class:`LoadedPolicy` maps its
 actions back to the environment's.  ``calm_fraction`` and ``calm_weight`` shape the training
-episodes only (``TRAINING_ONLY``): validation and evaluation never use them.
+episodes only (``TRAINING_ONLY``): validation and evaluation never use them.  ``prior:
+feedback`` trains a residual policy on the tuned trim controller
+(:mod:`floatenv.control.prior`: the actuators get clip(feedback + action, −1, 1)); the
+controller's settings are stored with the policy, and :class:`LoadedPolicy` adds them back.
 """
 
 from __future__ import annotations
