@@ -659,6 +659,7 @@ def cmd_render(args: argparse.Namespace) -> int:
 
     _positive("--seconds", args.seconds, "s")
     fps = _in_range("--fps", args.fps, 1.0, 120.0, "frames/s")
+    speed = _in_range("--speed", args.speed, 1.0, 200.0, "simulated s per video s")
     _int_in("--width", args.width, 16, 7680)
     _int_in("--height", args.image_height, 16, 4320)
     check_video_path(args.out)  # before any simulation: a bad name fails at once
@@ -666,10 +667,13 @@ def cmd_render(args: argparse.Namespace) -> int:
     check_camera(args.camera_distance, args.azimuth, args.elevation)
     # frames are kept in memory until they are encoded (two side by side with --compare)
     frame_bytes = 3 * args.width * args.image_height * (2 if args.compare else 1)
-    seconds = check_duration("--seconds", args.seconds, 1.0 / fps, bytes_per_step=frame_bytes)
+    seconds = check_duration("--seconds", args.seconds, speed / fps, bytes_per_step=frame_bytes)
     try:
         if args.model in ENV_IDS or args.model.startswith("floatenv/"):
             return _render_env(args, seconds)
+        if speed != 1.0:
+            raise ValueError("--speed (time lapse) needs an environment id (floatenv/...); a "
+                             "model's video is in real time")
         if args.policy or args.compare:
             raise ValueError("--policy and --compare need an environment id (floatenv/...), "
                              "not a model name")
@@ -718,9 +722,11 @@ def _render_env(args: argparse.Namespace, seconds: float) -> int:
     from floatenv.envs.video import render_env
 
     start = time.perf_counter()
-    with _progress_bar(int(np.ceil(seconds * args.fps)), "frame", args.quiet) as bar:
+    with _progress_bar(int(np.ceil(seconds * args.fps / args.speed)), "frame",
+                       args.quiet) as bar:
         frames, summary = render_env(
             args.model, seconds, args.fps, args.width, args.image_height, policy=args.policy,
+            speed=args.speed,
             seed=args.seed or 0, env_kwargs=_env_kwargs(args),
             progress=lambda i, n: bar.update(i - bar.n), compare=args.compare,
             camera_distance=args.camera_distance, azimuth=args.azimuth,
@@ -1156,6 +1162,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="simulated time [s] (default 10)")
     p.add_argument("--out", required=True, metavar="FILE.mp4", help="output video (.mp4, .gif)")
     p.add_argument("--fps", type=float, default=25.0, help="frames per second (default 25)")
+    p.add_argument("--speed", type=float, default=1.0, metavar="X",
+                   help="time lapse of an environment's episode: X simulated seconds per "
+                        "second of video, in [1, 200] (default 1: real time; e.g. 30 shows a "
+                        "30-minute v1 episode in a minute)")
     p.add_argument("--width", type=int, default=640, help="image width [px] (default 640)")
     p.add_argument("--height", dest="image_height", type=int, default=360,
                    help="image height [px] (default 360)")

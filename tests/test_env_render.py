@@ -138,3 +138,16 @@ def test_cli_render_env_id_rejects_policy_for_model(tmp_path):
     code = main(["render", "spar_heaveplate", "--policy", "x.zip", "--seconds", "1",
                  "--out", str(tmp_path / "a.mp4")])
     assert code == 2
+
+
+def test_time_lapse_takes_a_frame_every_speed_over_fps_seconds(gl):
+    """--speed 4 at 5 fps: a frame every 0.8 s of simulated time, so 4 s give 5 frames; the
+    control steps run cover the 4 s (0.2 s each on the FAST scenario)."""
+    from floatenv.envs.video import render_env
+
+    frames, summary = render_env("floatenv/SparBallast-v0", seconds=4.0, fps=5, width=96,
+                                 height=64, env_kwargs={"scenario": FAST}, speed=4.0)
+    assert len(frames) == 5
+    assert summary["runs"][0]["control_steps"] >= 16
+    with pytest.raises(ValueError, match="--speed must be in"):
+        render_env("floatenv/SparBallast-v0", seconds=4.0, fps=5, speed=500.0)

@@ -101,7 +101,8 @@ class _Run:
 
     def __init__(self, env_id: str, spec, seed: int, env_kwargs: dict | None, width: int,
                  height: int, fps: float, seconds: float, n_frames: int, view: dict,
-                 log=None, option: str = "--policy", titled: bool = True) -> None:
+                 log=None, option: str = "--policy", titled: bool = True,
+                 speed: float = 1.0) -> None:
         import gymnasium as gym
 
         from floatenv.envs.base import EVAL_SEED_BASE
@@ -114,7 +115,7 @@ class _Run:
             self.controller = make_controller(spec, base, env_id, env_kwargs, log, option)
             self.seed0 = EVAL_SEED_BASE + int(seed)
             self.n_frames = n_frames
-            self.every = max(1, int(round(1.0 / (fps * base.dt))))
+            self.every = max(1, int(round(speed / (fps * base.dt))))
             self.frames: list[np.ndarray] = []
             self.episodes = 0
             self.steps = 0
@@ -178,8 +179,11 @@ def render_env(env_id: str, seconds: float, fps: float = 15.0, width: int = 480,
                env_kwargs: dict | None = None, progress=None, *,
                compare: str | Path | None = None, camera_distance: float | None = None,
                azimuth: float | None = None, elevation: float | None = None,
-               panel: bool | None = None, log=None) -> tuple[list[np.ndarray], dict]:
-    """Frames (H, W, 3) of ``seconds`` [s] of simulated time after the warm-up, at ``fps``,
+               panel: bool | None = None, log=None, speed: float = 1.0
+               ) -> tuple[list[np.ndarray], dict]:
+    """Frames (H, W, 3) of ``seconds`` [s] of simulated time after the warm-up, at ``fps``
+    (``speed`` simulated seconds per second of video: a time lapse; a frame every
+    speed / (fps dt) physics steps),
     driven by ``policy`` (a policy file or a baseline name; None: idle actuators); with
     ``compare`` (another controller) the two runs of the same episodes side by side
     (H, 2 W, 3).  Camera and panel options as in :class:`floatenv.rendering.SceneRenderer`.
@@ -193,6 +197,8 @@ def render_env(env_id: str, seconds: float, fps: float = 15.0, width: int = 480,
         raise ValueError(f"--seconds must be > 0, got {seconds}")
     if not (1 <= fps <= 120):
         raise ValueError(f"--fps must be in [1, 120], got {fps}")
+    if not (np.isfinite(speed) and 1 <= speed <= 200):
+        raise ValueError(f"--speed must be in [1, 200] simulated s per video s, got {speed}")
     if seed is None:
         seed = 0
     if not (isinstance(seed, (int, np.integer)) and seed >= 0):
@@ -200,7 +206,7 @@ def render_env(env_id: str, seconds: float, fps: float = 15.0, width: int = 480,
     check_camera(camera_distance, azimuth, elevation)
     view = {"camera_distance": camera_distance, "azimuth": azimuth, "elevation": elevation,
             "panel": panel}
-    n_frames = int(np.ceil(seconds * fps))
+    n_frames = int(np.ceil(seconds * fps / speed))
     runs: list[_Run] = []
     try:
         specs = [(policy, "--policy")] + ([(compare, "--compare")] if compare is not None
@@ -209,7 +215,7 @@ def render_env(env_id: str, seconds: float, fps: float = 15.0, width: int = 480,
         titled = compare is not None or panel_shown(width, panel)
         for spec, option in specs:
             runs.append(_Run(env_id, spec, seed, env_kwargs, width, height, fps, seconds,
-                             n_frames, view, log, option, titled))
+                             n_frames, view, log, option, titled, speed))
         if len(runs) == 2:
             runs[0].renderer.link(runs[1].renderer)
         while not all(run.done for run in runs):
