@@ -221,14 +221,7 @@ def table(agents: Path) -> str:
                         f"tension {ppo['max_tension_ratio']:.2f} MBL; "
                         f"{ppo['terminated_episodes']} early ends.")
                 lines += [phys, ""]
-        sw = still_water(env_dir, env_id) if (env_dir / "policy.zip").exists() else None
-        if sw:
-            lines += [f"Still water, no wind, trained agent: largest heave "
-                      f"{sw['max_heave_m']:.3g} m, largest inclination {sw['max_tilt_rad']:.3g} "
-                      f"rad, actuator energy {sw['energy_J']:.3g} J, median |action| per "
-                      f"actuator {sw.get('median_abs_action', 'not recorded')}"
-                      + (f", actuators enabled in {100 * sw['enabled_fraction']:.0f} % of the "
-                         f"control steps" if "enabled_fraction" in sw else "") + ".", ""]
+        lines += _still_water_lines(env_dir, env_id)
     for name in V1_ENVS:
         lines += v1_section(agents / name, f"floatenv/{name}")
     bench = agents / "bench.json"
@@ -335,14 +328,20 @@ def v1_section(env_dir: Path, env_id: str) -> list[str]:
                          f"{r['flat']} | {r['env_steps_per_s']:.0f} | "
                          f"{'yes' if r.get('ships') else ''} |")
         lines.append("")
+    return lines + _still_water_lines(env_dir, env_id)
+
+
+def _still_water_lines(env_dir: Path, env_id: str) -> list[str]:
+    """The still-water check of the trained agent of ``env_dir`` (none without an agent)."""
     sw = still_water(env_dir, env_id) if (env_dir / "policy.zip").exists() else None
-    if sw:
-        lines += [f"Still water, no wind, trained agent from the nominal design: largest heave "
-                  f"{sw['max_heave_m']:.3g} m, largest inclination "
-                  f"{math.degrees(sw['max_tilt_rad']):.3g}°, actuator energy "
-                  f"{sw['energy_J']:.3g} J, median |action| per pump "
-                  f"{sw.get('median_abs_action')}.", ""]
-    return lines
+    if not sw:
+        return []
+    return [f"Still water, no wind, trained agent from the nominal design: largest heave "
+            f"{sw['max_heave_m']:.3g} m, largest inclination {sw['max_tilt_rad']:.3g} rad, "
+            f"actuator energy {sw['energy_J']:.3g} J, "
+            f"median |action| per actuator {sw.get('median_abs_action', 'not recorded')}"
+            + (f", actuators enabled in {100 * sw['enabled_fraction']:.0f} % of the control "
+               f"steps" if "enabled_fraction" in sw else "") + ".", ""]
 
 
 def main(argv: list[str] | None = None) -> int:
