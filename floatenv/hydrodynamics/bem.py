@@ -509,6 +509,24 @@ def run_bem(built: Any, omegas: Sequence[float], headings: Sequence[float] = (0.
     return ds
 
 
+def _clear_matrix_caches() -> None:
+    """Free the matrices Capytaine 3.0 keeps in ``functools.lru_cache`` of its block-circulant
+    matrix classes (``NestedBlockCirculantMatrix.to_BlockCirculantMatrix``): the cache holds
+    the influence matrices of up to 128 earlier frequencies of a hull with symmetry planes —
+    ≈ 0.35 GB per frequency for semisub_1500m at 3 m panels, 16 GB after 40 frequencies, where
+    its run ran out of memory (measured: 1 356 panels grow by 50 MB per frequency without this,
+    not at all with it).  A no-op where the module or the caches are absent."""
+    try:
+        from capytaine.tools import block_circulant_matrices as bcm
+    except ImportError:
+        return
+    for cls in vars(bcm).values():
+        if isinstance(cls, type):
+            for attr in vars(cls).values():
+                if callable(getattr(attr, "cache_clear", None)):
+                    attr.cache_clear()
+
+
 def solve_body(body: Any, omegas: np.ndarray, headings: np.ndarray, depth: float, rho: float,
                g: float, progress: bool = False, label: str = "",
                xz_symmetric: bool = False) -> xr.Dataset:
@@ -522,9 +540,19 @@ def solve_body(body: Any, omegas: np.ndarray, headings: np.ndarray, depth: float
     mirror = mirrored_headings(beta, xz_symmetric)
     solved = np.array([i for i in range(len(beta)) if i not in mirror], int)
     problems = _problems(cpt, body, w, beta[solved], depth, rho, g)
+    # one frequency at a time (radiation, then diffraction): Capytaine keeps the matrices and
+    # LU factors of the last frequency only, so this builds and factors each once, not twice
+    order = sorted(range(len(problems)), key=lambda k: problems[k].omega)  # stable
+    results: list = [None] * len(problems)
     with _quiet_capytaine():
-        results = [solver.solve(p, keep_details=False, _check_wavelength=False)
-                   for p in _progress(problems, progress, f"BEM {label}")]
+        last = None
+        for k, p in zip(order, _progress([problems[k] for k in order], progress,
+                                         f"BEM {label}"), strict=True):
+            if p.omega != last:
+                _clear_matrix_caches()
+                last = p.omega
+            results[k] = solver.solve(p, keep_details=False, _check_wavelength=False)
+        _clear_matrix_caches()
         fk = [cpt.bem.airy_waves.froude_krylov_force(p) for p in problems
               if isinstance(p, cpt.DiffractionProblem)]
     ds = _assemble(results, fk, w, beta, solved, mirror)
