@@ -42,3 +42,23 @@ def test_the_lowest_final_cost_ships_and_flatness_is_measured(tmp_path):
 def test_no_runs_is_an_error(tmp_path):
     with pytest.raises(ValueError, match="no training run"):
         ship(tmp_path, tmp_path / "agent")
+
+
+def test_merged_records_are_the_record_of_both_blocks():
+    from floatenv.control.episodes import merge_records, summarise
+
+    def ep(seed, cost):
+        return {"seed": seed, "cost": cost, "heave_rms_m": 0.1, "pitch_rms_rad": 0.01,
+                "tilt_rms_rad": 0.01, "energy_J": 1.0, "max_tension_ratio": 0.2,
+                "terminated": None}
+
+    a = dict(summarise("floatenv/X-v1", "feedback", 0, [ep(0, 1.0), ep(1, 2.0)]), extra=1)
+    b = summarise("floatenv/X-v1", "feedback", 2, [ep(2, 3.0), ep(3, 4.0)])
+    m = merge_records(a, b)
+    whole = summarise("floatenv/X-v1", "feedback", 0, [ep(k, k + 1.0) for k in range(4)])
+    assert m["cost_mean"] == whole["cost_mean"] and m["cost_ci95"] == whole["cost_ci95"]
+    assert m["episodes"] == 4 and m["extra"] == 1
+    with pytest.raises(ValueError, match="share episodes"):
+        merge_records(a, a)
+    with pytest.raises(ValueError, match="differ in policy"):
+        merge_records(a, dict(b, policy="passive"))

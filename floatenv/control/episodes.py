@@ -77,3 +77,22 @@ def summarise(env_id: str, policy: str, seed: int, episodes: Sequence[dict]) -> 
     out["terminated_episodes"] = sum(1 for e in episodes if e["terminated"])
     out["per_episode"] = list(episodes)
     return out
+
+
+def merge_records(first: dict, second: dict) -> dict:
+    """One record of a controller from two records of it on disjoint blocks of held-out
+    episodes (e.g. ``--seed 0 --episodes 50`` and ``--seed 50 --episodes 50``: the record of
+    ``--seed 0 --episodes 100``); the other keys are the first record's.  ValueError if the
+    environments or controllers differ or the blocks share an episode."""
+    for key in ("env_id", "policy"):
+        if first.get(key) != second.get(key):
+            raise ValueError(f"records differ in {key}: {first.get(key)!r} and "
+                             f"{second.get(key)!r}")
+    seeds = {e["seed"] for e in first["per_episode"]}
+    if seeds & {e["seed"] for e in second["per_episode"]}:
+        raise ValueError("records share episodes (the same seeds): nothing to merge")
+    episodes = sorted(first["per_episode"] + second["per_episode"], key=lambda e: e["seed"])
+    out = dict(first)
+    out.update(summarise(first["env_id"], first["policy"], min(first["seed"], second["seed"]),
+                         episodes))
+    return out
