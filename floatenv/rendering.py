@@ -717,6 +717,8 @@ def _label(sim: Simulation) -> str:
         sea = f"Hs {desc.get('hs', 0):.3g} m  Tp {desc.get('tp', 0):.3g} s"
     elif kind == "regular":
         sea = f"H {desc.get('height', 0):.3g} m  T {desc.get('period', 0):.3g} s"
+    elif sim.sea.n_components:  # a superposition (e.g. a v1 sea-state change): Hs = 4 √m0
+        sea = f"Hs {4.0 * np.sqrt(0.5 * np.sum(sim.sea.amplitude**2)):.3g} m"
     else:
         sea = "still water"
     return f"t = {sim.data.time:6.2f} s   {sea}"

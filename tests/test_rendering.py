@@ -288,3 +288,19 @@ def test_rendering_works_when_mujoco_was_imported_first(tmp_path):
                          timeout=120)
     assert out.returncode == 0, out.stderr[-2000:]
     assert "(24, 32, 3)" in out.stdout
+
+
+def test_label_of_a_superposed_sea_gives_its_hs():
+    """A v1 episode's sea is a superposition of components (kind "components"): the overlay
+    shows Hs = 4 √m0 of it, not "still water"."""
+    import gymnasium as gym
+
+    import floatenv.envs  # noqa: F401
+    from floatenv.rendering import _label
+
+    env = gym.make("floatenv/SemiBallast-v1").unwrapped
+    env.reset(seed=1_000_000_003)
+    label = _label(env.sim)
+    hs = float(label.split("Hs ")[1].split(" m")[0])
+    assert hs == pytest.approx(env.current_hs(), rel=0.01) and hs > 0
+    env.close()
