@@ -137,7 +137,7 @@ def readme_tables(agents: Path) -> str:
 
 
 def table(agents: Path) -> str:
-    lines = ["# Results: 30 held-out episodes per environment", "",
+    lines = ["# Results on held-out episodes (v0: 30 per environment; v1: 100, below)", "",
              "Evaluation episodes use seeds 1 000 000 000 … 1 000 000 029 (`--seed 0`); "
              "training episodes are drawn below 1e9, so none of them was trained on.  Cost: "
              "mean per control step of (heave/1 m)² + (inclination/2°)² + energy/10 MJ "
