@@ -350,6 +350,10 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     # everything the user gave is checked before anything is written
     params = load_config(config, env_id)
     if overrides:
+        if overrides.get("algorithm", params["algorithm"]) != params["algorithm"]:
+            raise ValueError(f"overrides: algorithm {overrides['algorithm']!r} differs from the "
+                             f"config's {params['algorithm']!r}; set it in the config file, "
+                             f"whose defaults follow the algorithm")
         check_hyperparams(overrides, env_id, "overrides:", params["algorithm"])
         params.update(overrides)
     algorithm = params["algorithm"]

@@ -110,3 +110,9 @@ def test_sac_residual_trains_loads_and_evaluates(tmp_path):
     assert np.array_equal(act(obs), with_residual(reference, np.clip(raw, -1, 1)))
     result = evaluate(ENV, out / "policy.zip", 1, 0, env_kwargs={"scenario": FAST})
     assert np.isfinite(result["cost_mean"])
+
+
+def test_an_override_cannot_switch_the_algorithm(tmp_path):
+    with pytest.raises(ValueError, match="set it in the config file"):
+        train(ENV, 64, 1, tmp_path / "x", overrides={"algorithm": "sac"}, progress_bar=False,
+              env_kwargs={"scenario": FAST}, validation_episodes=0, log=lambda m: None)
