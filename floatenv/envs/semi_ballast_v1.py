@@ -42,10 +42,8 @@ from __future__ import annotations
 
 import math
 
-from floatenv.envs.ballast import BallastDesign, BallastSystem, Pump, Tank
-from floatenv.envs.base import EnvironmentRange, Scenario
-from floatenv.envs.loading import LoadingRange
-from floatenv.envs.v1 import LoadedPlatformEnv
+from floatenv.envs.ballast import BallastDesign, Pump, Tank
+from floatenv.envs.v1 import BallastV1Env, v1_scenario
 from floatenv.models.oc4_semi import mass_properties
 
 #: offset columns of the OC4 semi (Robertson et al. 2014): 28.87 m from the centre line
@@ -70,26 +68,13 @@ def oc4_trim_design() -> BallastDesign:
     return BallastDesign(tanks, pumps, breaking_load=1.0e7, head_loss=5.0, efficiency=0.7)
 
 
-#: first sea state of an episode (the second follows LoadingRange's ratios): the operational
-#: range of the v0 environments; the wind direction at the start lies in a ±45° sector about
-#: +x (LoadingRange.direction; the range's heading is that sector, for the best-fixed trim)
-OC4_V1_SCENARIO = Scenario(
-    model="oc4_semi",
-    ranges=EnvironmentRange(hs=(1.0, 6.0), tp=(6.0, 14.0), gamma=(1.0, 5.0),
-                            heading=LoadingRange().direction, wind=(0.0, 8.0e5)),
-    control_dt=2.0, episode_seconds=1800.0, ramp_seconds=60.0, warmup_seconds=120.0,
-    heave_ref=1.0, tilt_ref=math.radians(2.0), energy_ref=1.0e7, wind_height=90.0,
-    n_components=32, physics_dt=0.1)
+OC4_V1_SCENARIO = v1_scenario("oc4_semi")
 
 
-class SemiBallastV1Env(LoadedPlatformEnv):
+class SemiBallastV1Env(BallastV1Env):
     """OC4 semi with column trim tanks under the v1 loading (module docstring)."""
 
+    name = "SemiBallast-v1"
+    tank_design = staticmethod(oc4_trim_design)
     default_scenario = OC4_V1_SCENARIO
     scenarios = {"oc4_semi": OC4_V1_SCENARIO}
-
-    def _make_actuators(self) -> BallastSystem:
-        if self.scenario.model != "oc4_semi":
-            raise ValueError(f"SemiBallast-v1: no tank layout for model {self.scenario.model!r}; "
-                             "models with one: oc4_semi")
-        return BallastSystem(self, oc4_trim_design(), static_mode="azimuth")

@@ -32,10 +32,8 @@ from __future__ import annotations
 
 import math
 
-from floatenv.envs.ballast import BallastDesign, BallastSystem, Pump, Tank
-from floatenv.envs.base import EnvironmentRange, Scenario
-from floatenv.envs.loading import LoadingRange
-from floatenv.envs.v1 import LoadedPlatformEnv
+from floatenv.envs.ballast import BallastDesign, Pump, Tank
+from floatenv.envs.v1 import BallastV1Env, v1_scenario
 
 INNER_RADIUS = 4.5  # m (9.4 m column, 0.2 m of wall and stiffening)
 QUADRANT_CENTROID = 4 * INNER_RADIUS / (3 * math.pi)  # m from both axes
@@ -57,23 +55,13 @@ def spar_quadrant_design() -> BallastDesign:
     return BallastDesign(tanks, pumps, breaking_load=9.0e6, head_loss=5.0, efficiency=0.7)
 
 
-SPAR_V1_SCENARIO = Scenario(
-    model="deepcwind_spar", model_params={"damping": "drag"},
-    ranges=EnvironmentRange(hs=(1.0, 6.0), tp=(6.0, 14.0), gamma=(1.0, 5.0),
-                            heading=LoadingRange().direction, wind=(0.0, 8.0e5)),
-    control_dt=2.0, episode_seconds=1800.0, ramp_seconds=60.0, warmup_seconds=120.0,
-    heave_ref=1.0, tilt_ref=math.radians(2.0), energy_ref=1.0e7, wind_height=90.0,
-    n_components=32, physics_dt=0.1)
+SPAR_V1_SCENARIO = v1_scenario("deepcwind_spar", model_params={"damping": "drag"})
 
 
-class SparBallastV1Env(LoadedPlatformEnv):
+class SparBallastV1Env(BallastV1Env):
     """Spar with off-axis quadrant tanks under the v1 loading (module docstring)."""
 
+    name = "SparBallast-v1"
+    tank_design = staticmethod(spar_quadrant_design)
     default_scenario = SPAR_V1_SCENARIO
     scenarios = {"deepcwind_spar": SPAR_V1_SCENARIO}
-
-    def _make_actuators(self) -> BallastSystem:
-        if self.scenario.model != "deepcwind_spar":
-            raise ValueError(f"SparBallast-v1: no tank layout for model {self.scenario.model!r}; "
-                             "models with one: deepcwind_spar")
-        return BallastSystem(self, spar_quadrant_design(), static_mode="azimuth")

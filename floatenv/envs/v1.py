@@ -50,7 +50,14 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-from floatenv.envs.base import OBS_CLIP, EpisodeSea, PlatformEnv, check_sea_values
+from floatenv.envs.base import (
+    OBS_CLIP,
+    EnvironmentRange,
+    EpisodeSea,
+    PlatformEnv,
+    Scenario,
+    check_sea_values,
+)
 from floatenv.envs.loading import (
     CUT_OUT,
     LOADING_OPTION_KEYS,
@@ -65,6 +72,21 @@ SEA_WEIGHT_STEP = 0.05
 #: wind force of the observation's scale [N]
 WIND_FORCE_REF = 1.0e6
 EXTRA_OBS = 4
+
+
+def v1_scenario(model: str, **fields) -> Scenario:
+    """The v1 scenario of ``model``: 30-minute episodes after a 120 s warm-up (60 s ramp),
+    2 s control steps of 0.1 s physics, 32 wave components, the cost's references (1 m heave,
+    2° inclination, 10 MJ) and the first sea state's range — the operational range of the v0
+    environments; the wind direction at the start lies in a ±45° sector about +x
+    (``LoadingRange.direction``; the range's heading is that sector, for the best-fixed trim).
+    ``fields`` override or add :class:`Scenario` fields (e.g. ``model_params``)."""
+    common = dict(ranges=EnvironmentRange(hs=(1.0, 6.0), tp=(6.0, 14.0), gamma=(1.0, 5.0),
+                                          heading=LoadingRange().direction, wind=(0.0, 8.0e5)),
+                  control_dt=2.0, episode_seconds=1800.0, ramp_seconds=60.0,
+                  warmup_seconds=120.0, heave_ref=1.0, tilt_ref=math.radians(2.0),
+                  energy_ref=1.0e7, wind_height=90.0, n_components=32, physics_dt=0.1)
+    return Scenario(model=model, **{**common, **fields})
 
 
 @dataclass
@@ -241,6 +263,23 @@ class LoadedPlatformEnv(PlatformEnv):
         state = "running" if s.fraction[k] > 0.5 else "parked"
         return (f"wind {s.speed[k]:.1f} m/s {math.degrees(s.direction[k]):.0f} deg, "
                 f"thrust {s.thrust[k] / 1e3:.0f} kN ({state})")
+
+
+class BallastV1Env(LoadedPlatformEnv):
+    """A v1 environment ``name`` with ballast tanks: ``tank_design()`` (a
+    :class:`~floatenv.envs.ballast.BallastDesign`) on the model of ``default_scenario``."""
+
+    name: str
+    tank_design: staticmethod
+
+    def _make_actuators(self):
+        from floatenv.envs.ballast import BallastSystem
+
+        model = self.default_scenario.model
+        if self.scenario.model != model:
+            raise ValueError(f"{self.name}: no tank layout for model {self.scenario.model!r}; "
+                             f"models with one: {model}")
+        return BallastSystem(self, self.tank_design(), static_mode="azimuth")
 
 
 # the keyword arguments are PlatformEnv's: say so to inspect.signature (floatenv train checks
