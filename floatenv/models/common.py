@@ -393,3 +393,10 @@ def _default_settings(built: BuiltModel, bem: BemSpec, headings: tuple[float, ..
         np.linspace(0.1, 6.0, 40) * np.sqrt(g / size)
     resolution = bem.resolution if bem.resolution is not None else size / 8
     return omegas, np.asarray(headings), resolution
+
+
+#: BEM frequencies of the semi-submersibles' databases (oc4_semi, semisub_1500m): 39
+#: frequencies 0.05–1.6 rad/s (periods 3.9–126 s; waves of ≥ 8 lengths of their 3 m panels),
+#: 0.025 rad/s apart below 0.4 rad/s where their heave and pitch resonances lie
+SEMI_BEM_OMEGAS = np.round(np.r_[np.arange(0.05, 0.3999, 0.025), np.arange(0.4, 1.6001, 0.05)],
+                           6)

@@ -45,7 +45,7 @@ import numpy as np
 
 from floatenv.constants import GRAVITY, RHO_SEAWATER
 from floatenv.hydrodynamics.spec import load_spec
-from floatenv.models.common import finish_model
+from floatenv.models.common import SEMI_BEM_OMEGAS, finish_model
 from floatenv.models.registry import MODELS_DIR, BuiltModel, Param, register_model
 from floatenv.mooring.catenary import LineType, Segment
 from floatenv.mooring.quasistatic import CatenaryLine
@@ -117,9 +117,9 @@ PARAMS = (
 )
 
 #: BEM settings of the database (none shipped yet: floatenv.hydrodynamics.shipped.PENDING;
-#: models/oc4_semi/bem/): 39 frequencies 0.05–1.6 rad/s
-#: (periods 3.9–126 s; waves of ≥ 8 panel lengths), 3 m panels at depth, 200 m of water
-BEM_OMEGAS = np.round(np.r_[np.arange(0.05, 0.3999, 0.025), np.arange(0.4, 1.6001, 0.05)], 6)
+#: models/oc4_semi/bem/): the semis' frequency grid
+#: (SEMI_BEM_OMEGAS), 3 m panels at depth, 200 m of water
+BEM_OMEGAS = SEMI_BEM_OMEGAS  # rad/s (floatenv.models.common)
 BEM_RESOLUTION = 3.0  # m
 
 

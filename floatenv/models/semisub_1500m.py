@@ -59,7 +59,7 @@ from scipy.optimize import brentq
 
 from floatenv.constants import GRAVITY, RHO_SEAWATER
 from floatenv.hydrodynamics.spec import load_spec
-from floatenv.models.common import finish_model
+from floatenv.models.common import SEMI_BEM_OMEGAS, finish_model
 from floatenv.models.registry import MODELS_DIR, BuiltModel, Param, register_model
 from floatenv.mooring.catenary import (
     POLYESTER_160MM,
@@ -152,11 +152,11 @@ PARAMS = (
 )
 
 #: BEM settings of the database (none shipped yet: floatenv.hydrodynamics.shipped.PENDING;
-#: models/semisub_1500m/bem/): 39 frequencies
-#: 0.05–1.6 rad/s (periods 3.9–126 s; waves of ≥ 8 panel lengths), 3 m panels at depth; the
+#: models/semisub_1500m/bem/): the semis'
+#: frequency grid (SEMI_BEM_OMEGAS), 3 m panels at depth; the
 #: BEM runs in deep water (1500 m: kh > 3 above 0.14 rad/s, below the lowest natural
 #: frequency of interest), which needs a fraction of the finite-depth Green function's time
-BEM_OMEGAS = np.round(np.r_[np.arange(0.05, 0.3999, 0.025), np.arange(0.4, 1.6001, 0.05)], 6)
+BEM_OMEGAS = SEMI_BEM_OMEGAS  # rad/s (floatenv.models.common)
 BEM_RESOLUTION = 3.0  # m
 
 
