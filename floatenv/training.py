@@ -51,7 +51,7 @@ from typing import Any
 import numpy as np
 
 from floatenv.checks import reject_unknown
-from floatenv.control.prior import PRIORS, FeedbackPrior, feedback_settings, with_residual
+from floatenv.control.prior import PRIORS, PROJECTIONS, FeedbackPrior, feedback_settings
 from floatenv.envs import check_env_id
 from floatenv.envs.base import EVAL_SEED_BASE
 from floatenv.envs.switch import switched
@@ -83,6 +83,9 @@ DEFAULT_HYPERPARAMS: dict[str, Any] = {
     # floatenv's own: "feedback" trains a residual on the tuned trim controller
     # (floatenv.control.prior)
     "prior": "none",
+    # the residual's scale (share of full rate) and projection (floatenv.control.prior)
+    "residual_scale": 1.0,
+    "residual_projection": "none",
     "algorithm": "ppo",
 }
 #: default SAC hyperparameters (stable-baselines3's, except the ones floatenv shares with PPO)
@@ -91,7 +94,8 @@ DEFAULT_SAC_HYPERPARAMS: dict[str, Any] = {
     "learning_starts": 100, "batch_size": 256, "tau": 0.005, "gamma": 0.99, "train_freq": 1,
     "gradient_steps": 1, "ent_coef": "auto", "use_sde": False, "sde_sample_freq": -1,
     "normalize": DEFAULT_HYPERPARAMS["normalize"], "policy_kwargs": "dict(net_arch=[256, 256])",
-    "enable_switch": False, "prior": "none", "algorithm": "sac",
+    "enable_switch": False, "prior": "none", "residual_scale": 1.0,
+    "residual_projection": "none", "algorithm": "sac",
 }
 #: the hyperparameters each algorithm takes, besides the shared ones (COMMON_KEYS)
 ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
@@ -102,8 +106,8 @@ ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
             "train_freq", "gradient_steps", "ent_coef", "use_sde", "sde_sample_freq",
             "policy_kwargs"),
 }
-COMMON_KEYS = ("algorithm", "prior", "policy", "n_envs", "n_timesteps", "normalize",
-               "enable_switch", "env_kwargs")
+COMMON_KEYS = ("algorithm", "prior", "residual_scale", "residual_projection", "policy",
+               "n_envs", "n_timesteps", "normalize", "enable_switch", "env_kwargs")
 DEFAULTS = {"ppo": DEFAULT_HYPERPARAMS, "sac": DEFAULT_SAC_HYPERPARAMS}
 #: validation episodes are evaluation_seeds(VALIDATION_SEED, n)
 VALIDATION_SEED = 500_000_000
@@ -151,6 +155,7 @@ HYPERPARAM_RULES: dict[str, tuple[str, float, float]] = {
     "enable_switch": ("bool", 0, 0), "policy": ("str", 0, 0), "normalize": ("dict", 0, 0),
     "policy_kwargs": ("dict", 0, 0), "env_kwargs": ("dict", 0, 0),
     "algorithm": ("str", 0, 0), "prior": ("str", 0, 0),
+    "residual_scale": ("float", 1e-3, 1.0), "residual_projection": ("str", 0, 0),
     "buffer_size": ("int", 1, 1e9), "learning_starts": ("int", 0, 1e12),
     "tau": ("float", 0.0, 1.0), "train_freq": ("int", 1, 1e9),
     "gradient_steps": ("int", -1, 1e6),
@@ -158,7 +163,7 @@ HYPERPARAM_RULES: dict[str, tuple[str, float, float]] = {
 POLICIES = ("MlpPolicy",)
 #: the values of the string hyperparameters
 CHOICES: dict[str, tuple[str, ...]] = {"policy": POLICIES, "algorithm": tuple(ALGORITHM_KEYS),
-                                       "prior": PRIORS}
+                                       "prior": PRIORS, "residual_projection": PROJECTIONS}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "epsilon")
 POLICY_KWARGS = ("net_arch", "log_std_init", "ortho_init", "full_std", "squash_output",
                  "use_expln", "share_features_extractor", "clip_mean")
@@ -216,6 +221,11 @@ def check_hyperparams(params: dict[str, Any], env_id: str, where: str = "config"
     if out.get("prior", "none") != "none" and out.get("enable_switch"):
         raise ValueError(f"{where} prior {out['prior']} and enable_switch: a residual on the "
                          "feedback controller has no enable channel; set enable_switch false")
+    shaped = [k for k in ("residual_scale", "residual_projection")
+              if k in out and out[k] != DEFAULTS[algorithm][k]]
+    if shaped and out.get("prior", "none") == "none":
+        raise ValueError(f"{where} {', '.join(shaped)}: only a residual policy has a residual "
+                         "to shape; set prior feedback or leave them out")
     for key, allowed in (("normalize", NORMALIZE_KEYS), ("policy_kwargs", POLICY_KWARGS)):
         reject_unknown(f"{where} {key}", out.get(key) or {}, allowed)
     _check_env_kwargs(out.get("env_kwargs") or {}, env_id, f"{where} env_kwargs")
@@ -373,7 +383,7 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     (out / CONFIG_FILE).write_text(yaml.safe_dump({env_id: _plain(params)}, sort_keys=False))
 
     switch = bool(params["enable_switch"])
-    prior = _prior_record(env_id, kwargs, params["prior"])
+    prior = _prior_record(env_id, kwargs, params)
     venv = VecMonitor(make_vec_env(env_id, n_envs, seed, kwargs, switch, threads, prior),
                       filename=str(out / "monitor.csv"))
     norm = dict(_literal(params["normalize"]))
@@ -431,9 +441,11 @@ def algorithm_class(name: str):
     return {"ppo": PPO, "sac": SAC}[name]
 
 
-def _prior_record(env_id: str, env_kwargs: dict, prior: str) -> dict | None:
-    """The prior stored with a policy: ``{"kind": "feedback", "tau": s, "ballast_scale": -}``
-    (the settings at training time, so a later re-tuning does not change the agent), or None."""
+def _prior_record(env_id: str, env_kwargs: dict, params: dict) -> dict | None:
+    """The prior stored with a policy: ``{"kind": "feedback", "tau": s, "ballast_scale": -,
+    "residual_scale": -, "residual_projection": ...}`` (the settings at training time, so a
+    later re-tuning does not change the agent), or None."""
+    prior = params["prior"]
     if prior == "none":
         return None
     import gymnasium as gym
@@ -442,7 +454,9 @@ def _prior_record(env_id: str, env_kwargs: dict, prior: str) -> dict | None:
     env = gym.make(env_id, disable_env_checker=True, **kwargs).unwrapped
     try:
         FeedbackPrior(env, {"tau": 1.0, "ballast_scale": 1.0})  # refuses winch environments
-        return {"kind": prior, **feedback_settings(env, env_id)}
+        return {"kind": prior, **feedback_settings(env, env_id),
+                "residual_scale": float(params.get("residual_scale", 1.0)),
+                "residual_projection": params.get("residual_projection", "none")}
     finally:
         env.close()
 
@@ -671,7 +685,7 @@ class LoadedPolicy:
         action, _ = self.model.predict(x, deterministic=True)
         action = np.clip(action, -1.0, 1.0).astype(np.float32)
         if self.prior is not None:
-            return with_residual(self.prior(), action)
+            return self.prior.command(action)
         if not self.enable_switch:
             return action
         self.enabled = bool(action[-1] > 0.0)

@@ -116,3 +116,51 @@ def test_an_override_cannot_switch_the_algorithm(tmp_path):
     with pytest.raises(ValueError, match="set it in the config file"):
         train(ENV, 64, 1, tmp_path / "x", overrides={"algorithm": "sac"}, progress_bar=False,
               env_kwargs={"scenario": FAST}, validation_episodes=0, log=lambda m: None)
+
+
+def test_circulation_free_map_keeps_the_water_moved_and_drops_the_ring():
+    """On SemiBallast-v1's ring of three pumps: equal commands (pure circulation) map to zero,
+    the map is a projection, and every tank's dV/dt = B q is the one of the raw command."""
+    from floatenv.control.prior import circulation_free
+
+    act = gym.make("floatenv/SemiBallast-v1").unwrapped.actuators
+    p = circulation_free(act.incidence, act.max_rate)
+    assert np.allclose(p @ np.ones(3), 0.0, atol=1e-12)
+    assert np.allclose(p @ p, p, atol=1e-12)
+    rng = np.random.default_rng(3)
+    for a in rng.uniform(-1, 1, (5, 3)):
+        flows = act.incidence @ (a * act.max_rate)
+        assert np.allclose(act.incidence @ ((p @ a) * act.max_rate), flows, atol=1e-12)
+    # a line of two pumps has no cycle: nothing is removed
+    b = np.array([[-1.0, 0.0], [1.0, -1.0], [0.0, 1.0]])
+    assert np.allclose(circulation_free(b, np.array([0.2, 0.1])), np.eye(2), atol=1e-12)
+
+
+def test_scaled_projected_residual_on_the_ring():
+    env = gym.make("floatenv/SemiBallast-v1").unwrapped
+    settings = {**SETTINGS, "residual_scale": 0.5, "residual_projection": "no-circulation"}
+    prior, reference = FeedbackPrior(env, settings), FeedbackPrior(env, SETTINGS)
+    env.reset(seed=EVAL_SEED_BASE)
+    fb = reference()
+    # circulation is removed, the rest halved
+    assert np.array_equal(prior.command(np.full(3, 0.8)), with_residual(fb, np.zeros(3)))
+    r = np.array([0.6, -0.3, 0.0])
+    expected = with_residual(fb, 0.5 * (r - r.mean()))
+    assert np.allclose(prior.command(r), expected, atol=1e-6)
+    for bad in ({"residual_scale": 0.0}, {"residual_scale": 1.5},
+                {"residual_projection": "nullspace"}):
+        with pytest.raises(ValueError, match="residual_projection must be one of"):
+            FeedbackPrior(env, {**SETTINGS, **bad})
+
+
+@pytest.mark.parametrize("text, message", [
+    ("  residual_scale: 0.5\n", "only a residual policy has a residual"),
+    ("  prior: feedback\n  residual_scale: 0\n", r"residual_scale must be in \[0.001, 1\]"),
+    ("  prior: feedback\n  residual_projection: ring\n",
+     "residual_projection must be one of none, no-circulation"),
+])
+def test_bad_residual_settings_name_the_key(tmp_path, text, message):
+    path = tmp_path / "c.yml"
+    path.write_text(f"{ENV}:\n{text}")
+    with pytest.raises(ValueError, match=message):
+        load_config(path, ENV)

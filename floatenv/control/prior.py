@@ -4,10 +4,22 @@ A residual policy (Silver et al. 2018, *Residual policy learning*, arXiv:1812.06
 et al. 2019, *Residual reinforcement learning for robot control*, ICRA) outputs a correction
 ``r`` in [−1, 1]ⁿ to the command of a fixed controller, and the actuators get
 
-    a = clip(a_fb + r, −1, 1),
+    a = clip(a_fb + s P r, −1, 1),
 
 where ``a_fb`` is the :class:`~floatenv.control.baselines.Feedback` trim controller with the
-environment's tuned filter and gain (``agents/<Env>/feedback_tuning.json``).  A zero residual
+environment's tuned filter and gain (``agents/<Env>/feedback_tuning.json``), ``s`` the
+residual's scale (``residual_scale``, a share of full pump rate; 1 by default) and ``P`` either
+the identity or, with ``residual_projection: no-circulation``, the projection of the pump flows
+q = a q_max onto the row space of the tank–pump incidence matrix B (dV/dt = B q):
+
+    P = diag(q_max)⁻¹ B⁺ B diag(q_max).
+
+The null space of B is the pumps' cycle space: equal flows around a ring of pumps move no
+water and only cost energy.  A residual free to move there drifts (nothing in the cost but the
+energy opposes it; SemiBallast-v1's first agents kept all three pumps at 0.6 of full rate in
+still water, ``agents/SemiBallast-v1/TRAINING.md``); projected, every residual moves water,
+so every residual shows in the inclination the cost penalises.  The feedback command is
+least-norm already (``Feedback._ballast``), so it has no circulation either.  A zero residual
 is the feedback baseline exactly, so learning starts from the classical controller's cost and
 searches for what it misses (the lead of the loading changes, the tank limits), instead of
 rediscovering from noise that water goes to the low column.  The environment, its reward and
@@ -25,6 +37,8 @@ import numpy as np
 
 #: the priors a policy can be trained on ("none": the policy's action is the command)
 PRIORS = ("none", "feedback")
+#: what the residual may do ("none": all of [−1, 1]ⁿ; "no-circulation": module docstring)
+PROJECTIONS = ("none", "no-circulation")
 
 
 def feedback_settings(env, env_id: str) -> dict:
@@ -40,7 +54,9 @@ def feedback_settings(env, env_id: str) -> dict:
 class FeedbackPrior:
     """The feedback command of one environment at its current state (module docstring).
 
-    ``settings``: the controller's ``{"tau", "ballast_scale"}`` (as stored with a policy)."""
+    ``settings``: the controller's ``{"tau", "ballast_scale"}`` and optionally the residual's
+    ``"residual_scale"`` (default 1) and ``"residual_projection"`` (default "none"), as stored
+    with a policy."""
 
     def __init__(self, env, settings: dict) -> None:
         from floatenv.control.baselines import Feedback
@@ -53,12 +69,38 @@ class FeedbackPrior:
         self.settings = {"tau": float(settings["tau"]),
                          "ballast_scale": float(settings["ballast_scale"])}
         self.controller = Feedback(env, **self.settings)
+        self.scale = float(settings.get("residual_scale", 1.0))
+        self.projection = settings.get("residual_projection", "none")
+        if self.projection not in PROJECTIONS or not 0.0 < self.scale <= 1.0:
+            raise ValueError(f"prior feedback: residual_projection must be one of "
+                             f"{', '.join(PROJECTIONS)} and residual_scale in (0, 1], got "
+                             f"{self.projection!r} and {self.scale!r}")
+        self.map = self.scale * np.eye(len(env.actuators.max_rate))
+        if self.projection == "no-circulation":
+            self.map = self.scale * circulation_free(env.actuators.incidence,
+                                                     env.actuators.max_rate)
 
     def __call__(self) -> np.ndarray:
         """The controller's command for the coming control step (call once per step)."""
         if self.env.control_step == 0:  # a new episode (reset overwrites the whole state)
             self.controller.reset(None, None)
         return self.controller.act(None, None)
+
+    def command(self, residual: np.ndarray) -> np.ndarray:
+        """The actuators' command of the coming control step for the policy's ``residual``
+        (advances the controller: call once per step)."""
+        r = np.asarray(residual, np.float64).reshape(-1)
+        if self.projection != "none" or self.scale != 1.0:
+            r = self.map @ r
+        return with_residual(self(), r)
+
+
+def circulation_free(incidence: np.ndarray, max_rate: np.ndarray) -> np.ndarray:
+    """The map of pump commands a (q = a q_max) onto commands without circulation,
+    diag(q_max)⁻¹ B⁺ B diag(q_max) (module docstring); idempotent, and B q is unchanged."""
+    q_max = np.asarray(max_rate, float)
+    b = np.asarray(incidence, float)
+    return (np.linalg.pinv(b) @ b) * q_max[None, :] / q_max[:, None]
 
 
 def with_residual(prior: np.ndarray, residual: np.ndarray) -> np.ndarray:

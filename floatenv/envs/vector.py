@@ -216,7 +216,7 @@ class SB3VecEnv:
                 prior: dict | None = None):
         from stable_baselines3.common.vec_env import VecEnv
 
-        from floatenv.control.prior import FeedbackPrior, with_residual
+        from floatenv.control.prior import FeedbackPrior
 
         priors = [FeedbackPrior(env, prior) for env in venv.envs] if prior else None
 
@@ -244,8 +244,8 @@ class SB3VecEnv:
 
                     actions = np.stack([switched(a) for a in actions])
                 if priors is not None:  # the envs are at the coming step's state
-                    actions = np.stack([with_residual(p(), a) for p, a in zip(priors, actions,
-                                                                             strict=True)])
+                    actions = np.stack([p.command(a) for p, a in zip(priors, actions,
+                                                                     strict=True)])
                 self._actions = actions
 
             def step_wait(self):
