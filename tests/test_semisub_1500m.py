@@ -311,3 +311,45 @@ def test_cli_simulate_writes_fairlead_and_anchor_tensions(tmp_path):
     assert cols["tension_line_1_fairlead_N"][0] == pytest.approx(SEMISUB_1500M_PRETENSION,
                                                                  rel=1e-6)
     assert cols["tension_line_6_anchor_N"][0] == pytest.approx(1.613e6, rel=1e-3)
+
+
+@pytest.fixture(scope="module")
+def potential():
+    return build("semisub_1500m", hydrodynamics="potential")
+
+
+def test_potential_heave_decay_period_is_the_linear_one(potential):
+    """Free heave decay with the shipped database against the root of
+    T = 2π √((M + A33(2π/T)) / C33), M and C33 linearised from the model, A33(ω) from the
+    database (Newman 1977 §6.20): within 2 %."""
+    from scipy.optimize import brentq
+
+    from floatenv.analysis.decay import free_decay
+    from floatenv.simulation import Simulation
+
+    sim = Simulation(potential)
+    try:
+        system = linearise(sim)
+        k = system.index("heave")
+        term = next(t for t in sim.terms if t.frequency_terms(1.0, 0.0) is not None)
+        a_inf = term.added_mass[2, 2]
+
+        def residual(period: float) -> float:
+            a = term.frequency_terms(2 * np.pi / period, 0.0)[0][2, 2]
+            mass = system.mass[k, k] - a_inf + a
+            return period - 2 * np.pi * np.sqrt(mass / system.stiffness[k, k])
+
+        linear = brentq(residual, 10.0, 40.0)
+    finally:
+        sim.close()
+    decay = free_decay(potential, "heave").period_s
+    assert decay == pytest.approx(linear, rel=0.02)
+
+
+def test_potential_rao_at_11_5_s_against_table5(potential):
+    """Potential flow at 11.5 s (linear solver): heave within 10 % and pitch within 20 % of
+    Table 5 (the seed's CFD; README: heave −3 %, pitch −14 %, surge −21 %)."""
+    r = rao_frequency_domain(potential, np.array([11.5]))
+    seed = SEED["rao_11_5"]["original"]
+    assert r.dof("heave")[0] == pytest.approx(seed["heave"], rel=0.10)
+    assert np.degrees(r.dof("pitch")[0]) == pytest.approx(seed["pitch"], rel=0.20)

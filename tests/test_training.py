@@ -114,7 +114,7 @@ def test_trained_agent_stays_at_rest_in_still_water(name, tmp_path):
     import shutil
     from pathlib import Path
 
-    from floatenv.control.results import still_water
+    from floatenv.control.results import at_rest, still_water
 
     agent = Path(__file__).resolve().parents[1] / "agents" / name
     for f in ("policy.zip", "vecnormalize.pkl"):
@@ -122,6 +122,7 @@ def test_trained_agent_stays_at_rest_in_still_water(name, tmp_path):
     out = still_water(tmp_path, f"floatenv/{name}-v0")
     assert out["terminated"] is None
     assert out["max_heave_m"] < 0.01 and out["max_tilt_rad"] < math.radians(0.1), out
+    assert at_rest(out)
 
 
 def test_actuator_settings_travel_with_the_policy_into_evaluation(tmp_path):

@@ -51,6 +51,18 @@ def paired(a: dict, b: dict) -> tuple[float, list[float]] | None:
     return float(d.mean()), [float(d.mean() - half), float(d.mean() + half)]
 
 
+#: the still-water at-rest check: largest heave [m] and inclination [rad] over the episode
+AT_REST_HEAVE = 0.01
+AT_REST_TILT = math.radians(0.1)
+
+
+def at_rest(record: dict) -> bool:
+    """Whether a still-water record passes the at-rest check (heave < 1 cm, inclination <
+    0.1°, the episode run to its end)."""
+    return (record.get("terminated") is None and record["max_heave_m"] < AT_REST_HEAVE
+            and record["max_tilt_rad"] < AT_REST_TILT)
+
+
 def still_water(env_dir: Path, env_id: str) -> dict | None:
     """Still water, no wind, trained agent: the largest heave [m], inclination [rad], the
     actuator energy [J] of one episode, the median |action| of each pump or winch and, for a
@@ -341,7 +353,9 @@ def _still_water_lines(env_dir: Path, env_id: str) -> list[str]:
             f"actuator energy {sw['energy_J']:.3g} J, "
             f"median |action| per actuator {sw.get('median_abs_action', 'not recorded')}"
             + (f", actuators enabled in {100 * sw['enabled_fraction']:.0f} % of the control "
-               f"steps" if "enabled_fraction" in sw else "") + ".", ""]
+               f"steps" if "enabled_fraction" in sw else "")
+            + f"; at rest (heave < 1 cm, inclination < 0.1°): "
+              f"{'passed' if at_rest(sw) else 'failed'}.", ""]
 
 
 def main(argv: list[str] | None = None) -> int:

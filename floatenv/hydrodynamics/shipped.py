@@ -15,14 +15,15 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-MODELS = ("deepcwind_spar", "oc3_hywind", "otec_spar", "spar_heaveplate", "swath_usv")
+MODELS = ("deepcwind_spar", "oc3_hywind", "otec_spar", "semisub_1500m", "spar_heaveplate",
+          "swath_usv")
 """Models with a shipped potential-flow database (each checked by tests/test_shipped_bem.py)."""
 
 PENDING = {
-    "oc4_semi": "its 3 m-panel database fails the Haskind check (heave 9.6 % of the peak "
+    "oc4_semi": "its 3 m-panel database failed the Haskind check (heave 9.6 % of the peak "
                 "damping off at 1.3 rad/s, surge and sway 4.5–5.9 % everywhere: the panels "
-                "are too coarse for the 6.5 m columns); a finer mesh is issue 16, item 4",
-    "semisub_1500m": "no database passing the checks yet (issue 16, item 4)",
+                "are too coarse for the 6.5 m columns); the 2 m-panel database of "
+                "oc4_semi.BEM_RESOLUTION is not shipped yet",
 }
 """Models whose potential flow is built (:func:`source`) but not shipped: why."""
 

@@ -395,8 +395,9 @@ def _default_settings(built: BuiltModel, bem: BemSpec, headings: tuple[float, ..
     return omegas, np.asarray(headings), resolution
 
 
-#: BEM frequencies of the semi-submersibles' databases (oc4_semi, semisub_1500m): 39
-#: frequencies 0.05–1.6 rad/s (periods 3.9–126 s; waves of ≥ 8 lengths of their 3 m panels),
-#: 0.025 rad/s apart below 0.4 rad/s where their heave and pitch resonances lie
-SEMI_BEM_OMEGAS = np.round(np.r_[np.arange(0.05, 0.3999, 0.025), np.arange(0.4, 1.6001, 0.05)],
-                           6)
+#: BEM frequencies of the semi-submersibles' databases (oc4_semi, semisub_1500m): 63
+#: frequencies 0.05–1.6 rad/s, 0.025 rad/s apart (periods 3.9–126 s; waves of ≥ 8 lengths of
+#: their 3 m panels).  The spacing resolves the interference of the columns' radiated waves
+#: (A and B swing by a factor 5 between 0.75 and 1.2 rad/s on semisub_1500m): at 0.05 rad/s
+#: above 0.4 rad/s the Ogilvie check of A(ω) against B(ω) failed there (pitch 6.9 %)
+SEMI_BEM_OMEGAS = np.round(np.arange(0.05, 1.6001, 0.025), 6)

@@ -116,11 +116,11 @@ PARAMS = (
           choices=("state_space", "convolution")),
 )
 
-#: BEM settings of the database (none shipped yet: floatenv.hydrodynamics.shipped.PENDING;
-#: models/oc4_semi/bem/): the semis' frequency grid
-#: (SEMI_BEM_OMEGAS), 3 m panels at depth, 200 m of water
+#: BEM settings of the database (models/oc4_semi/bem/): the semis' frequency grid
+#: (SEMI_BEM_OMEGAS), 2 m panels at depth (2 253 panels; 10 around a 6.5 m main column: the
+#: 3 m mesh, 7 around it, failed the Haskind check by 4.5–9.6 %), 200 m of water
 BEM_OMEGAS = SEMI_BEM_OMEGAS  # rad/s (floatenv.models.common)
-BEM_RESOLUTION = 3.0  # m
+BEM_RESOLUTION = 2.0  # m
 
 
 def bem_settings():

@@ -143,16 +143,15 @@ PARAMS = (
           choices=("linear", "nonlinear")),
     Param("line_segments", 24, "-", "dynamic lines: lumped segments per line (split over the "
           "three sections by length, ≥ 1 each)", 6, 200),
-    Param("hydrodynamics", "strip", "", "strip (Morison) | potential (Capytaine BEM + "
-          "radiation memory, no database shipped yet: "
-          "refused with the reason)", choices=("strip", "potential")),
+    Param("hydrodynamics", "strip", "", "strip (Morison) | potential (the shipped Capytaine "
+          "database + radiation memory)", choices=("strip", "potential")),
     Param("radiation", "state_space", "", "radiation memory of the potential path: "
           "state_space (fitted) | convolution (ring buffer)",
           choices=("state_space", "convolution")),
 )
 
-#: BEM settings of the database (none shipped yet: floatenv.hydrodynamics.shipped.PENDING;
-#: models/semisub_1500m/bem/): the semis'
+#: BEM settings of the shipped database (models/semisub_1500m/bem/; its checks and the strip
+#: comparison: models/semisub_1500m/README.md): the semis'
 #: frequency grid (SEMI_BEM_OMEGAS), 3 m panels at depth; the
 #: BEM runs in deep water (1500 m: kh > 3 above 0.14 rad/s, below the lowest natural
 #: frequency of interest), which needs a fraction of the finite-depth Green function's time
