@@ -187,7 +187,12 @@ def _u(rng: np.random.Generator, lo: float, hi: float, n: int | None = None):
 
 def semisub_results(seed: int = 1) -> dict:
     """Synthetic results of ``sections/semisubs.py`` (the structure of the real ones)."""
-    from floatenv.analysis.sections.semisubs import COMPOSITION_KEYS, FINE, PERIODS
+    from floatenv.analysis.sections.semisubs import (
+        COMPOSITION_KEYS,
+        FINE,
+        PERIODS,
+        STRIP_VS_POTENTIAL_PERIODS,
+    )
     from floatenv.hydrodynamics.spec import DOF_NAMES
 
     rng = np.random.default_rng(seed)
@@ -252,18 +257,18 @@ def semisub_results(seed: int = 1) -> dict:
             "added_mass_kg": {"surge": u(7e6, 9e6), "heave": u(1.3e7, 1.6e7)},
             "model": {"depth_m": 200.0, "plate_cd": 4.8, "n_lines": 3},
         },
-        "strip_vs_potential": {
-            "periods_s": PERIODS.tolist(),
+        "strip_vs_potential": {name: {
+            "model": name, "periods_s": list(periods),
             "bem": {"panel_m": 3.0, "n_frequencies": 63, "omega_min_rad_s": 0.05,
                     "omega_max_rad_s": 1.6},
             "decay_s": {h: {d: u(15, 60) for d in ("heave", "roll", "pitch")}
                         for h in ("strip", "potential")},
-            "rao": {h: {n: u(0.1, 1.0, len(PERIODS)) for n in ("surge", "heave", "pitch")}
+            "rao": {h: {n: u(0.1, 1.0, len(periods)) for n in ("surge", "heave", "pitch")}
                     for h in ("strip", "potential")},
             "added_mass": {"dofs": list(DOF_NAMES), "strip": u(1e7, 1e11, 6),
-                           "bem_inf": u(1e7, 1e11, 6),
-                           "bem": [u(1e7, 1e11, 6) for _ in PERIODS]},
-        },
+                           "bem_inf": u(1e7, 1e11, 6), "bem_lowest": u(1e7, 1e11, 6),
+                           "bem": [u(1e7, 1e11, 6) for _ in periods]},
+        } for name, periods in STRIP_VS_POTENTIAL_PERIODS.items()},
     }
     return res
 

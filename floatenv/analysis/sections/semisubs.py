@@ -61,7 +61,8 @@ def table5_spread() -> float:
 def section(out: Path, quick: bool) -> tuple[list[str], dict]:
     """Markdown lines and numbers of the semi-submersible section (see the module docstring)."""
     results = _semisub_1500m(out, quick)
-    results["strip_vs_potential"] = strip_vs_potential()
+    results["strip_vs_potential"] = {name: strip_vs_potential(name)
+                                      for name in STRIP_VS_POTENTIAL_PERIODS}
     try:
         from floatenv.models.registry import available_models
 
@@ -75,7 +76,8 @@ def section(out: Path, quick: bool) -> tuple[list[str], dict]:
 def prose(res: dict) -> list[str]:
     """The section's markdown from its results alone (no computation: tested on its own)."""
     lines = _semisub_prose(res) + _dynamic_prose(res["dynamic"])
-    lines += strip_vs_potential_prose(res.get("strip_vs_potential", {}))
+    for comparison in res.get("strip_vs_potential", {}).values():
+        lines += strip_vs_potential_prose(comparison)
     if "oc4_semi" in res:
         lines += _oc4_prose(res["oc4_semi"])
     return lines
@@ -820,38 +822,45 @@ def _plot_oc4(out: Path, traces: dict) -> None:
     plt.close(fig)
 
 
-# --------------------------------------------------- semisub_1500m: strip vs potential
+# ------------------------------------------------------------- strip vs potential flow
 #: free-decay DOFs and RAO DOFs of the strip-versus-potential comparison
 STRIP_VS_POTENTIAL_DECAY = ("heave", "roll", "pitch")
 STRIP_VS_POTENTIAL_RAO = ("surge", "heave", "pitch")
+#: wave periods of the comparison per model: seed 004's, and OC4's 6–12 s band (no published
+#: RAO in the OC4 definition)
+STRIP_VS_POTENTIAL_PERIODS = {"semisub_1500m": tuple(PERIODS.tolist()),
+                              "oc4_semi": (6.0, 9.0, 12.0)}
 
 
-def strip_vs_potential(periods: np.ndarray = PERIODS) -> dict:
-    """semisub_1500m with strip theory and with its BEM database, side by side: free-decay
-    periods, frequency-domain RAOs at the seed's periods (the linear solver; potential flow
-    adds A(ω) − A∞ and B(ω)) and the diagonal added mass.
+def strip_vs_potential(name: str = "semisub_1500m") -> dict:
+    """``name`` with strip theory and with its BEM database, side by side: free-decay
+    periods, frequency-domain RAOs (the linear solver; potential flow adds A(ω) − A∞ and
+    B(ω)) and the diagonal added mass.
 
     Added mass in the joint coordinates: strip A = M_strip − M_potential + A∞ (the potential
-    path zeroes the members' Ca, so M_potential = M_rigid + A∞); BEM A(ω) at each period and
-    A∞ from the database.  Empty when no database is shipped."""
+    path zeroes the members' Ca, so M_potential = M_rigid + A∞); BEM A(ω) at each period, at
+    the lowest BEM frequency, and A∞.  Empty when no database is shipped."""
+    import importlib
+
     from floatenv.analysis.decay import free_decay
     from floatenv.analysis.linear import linearise
     from floatenv.analysis.rao import rao_frequency_domain
     from floatenv.hydrodynamics.shipped import database_path
     from floatenv.models import build
-    from floatenv.models import semisub_1500m as semi
     from floatenv.simulation import Simulation
 
-    if not database_path("semisub_1500m").exists():
+    if not database_path(name).exists():
         return {}
-    omegas = np.asarray(semi.BEM_OMEGAS, float)
-    res: dict = {"periods_s": [float(p) for p in periods], "decay_s": {}, "rao": {},
-                 "bem": {"panel_m": semi.BEM_RESOLUTION, "n_frequencies": len(omegas),
+    model = importlib.import_module(f"floatenv.models.{name}")
+    omegas = np.asarray(model.BEM_OMEGAS, float)
+    periods = np.asarray(STRIP_VS_POTENTIAL_PERIODS[name])
+    res: dict = {"model": name, "periods_s": periods.tolist(), "decay_s": {}, "rao": {},
+                 "bem": {"panel_m": model.BEM_RESOLUTION, "n_frequencies": len(omegas),
                          "omega_min_rad_s": float(omegas[0]),
                          "omega_max_rad_s": float(omegas[-1])}}
-    mass, term = {}, None
+    mass = {}
     for hydro in ("strip", "potential"):
-        built = build("semisub_1500m", hydrodynamics=hydro)
+        built = build(name, hydrodynamics=hydro)
         res["decay_s"][hydro] = {d: free_decay(built, d).period_s
                                  for d in STRIP_VS_POTENTIAL_DECAY}
         fd = rao_frequency_domain(built, periods)
@@ -864,61 +873,70 @@ def strip_vs_potential(periods: np.ndarray = PERIODS) -> dict:
             if hydro == "potential":
                 term = next(t for t in sim.terms if t.frequency_terms(1.0, 0.0) is not None)
                 a_inf = term.added_mass[np.ix_(axes, axes)]
-                a_bem = [term.frequency_terms(2 * np.pi / p, 0.0)[0][np.ix_(axes, axes)]
-                         for p in periods]
+                a_bem = [term.frequency_terms(w, 0.0)[0][np.ix_(axes, axes)]
+                         for w in (*(2 * np.pi / periods), omegas[0])]
         finally:
             sim.close()
     a_strip = mass["strip"] - mass["potential"] + a_inf
-    names = [DOF_NAMES[i] for i in axes]
-    res["added_mass"] = {"dofs": names, "strip": np.diag(a_strip).tolist(),
-                         "bem_inf": np.diag(a_inf).tolist(),
-                         "bem": [np.diag(a).tolist() for a in a_bem]}
+    res["added_mass"] = {"dofs": [DOF_NAMES[i] for i in axes],
+                         "strip": np.diag(a_strip).tolist(), "bem_inf": np.diag(a_inf).tolist(),
+                         "bem": [np.diag(a).tolist() for a in a_bem[:-1]],
+                         "bem_lowest": np.diag(a_bem[-1]).tolist()}
     return res
 
 
 def strip_vs_potential_prose(res: dict) -> list[str]:
-    """Markdown of :func:`strip_vs_potential` against seed 004's Table 5 (11.5 s)."""
-    from floatenv.models.semisub_1500m import SEED
-
+    """Markdown of :func:`strip_vs_potential`: against seed 004's Table 5 (semisub_1500m) or
+    the OC4 published periods and WAMIT added mass (oc4_semi)."""
     if not res:
         return []
-    table5 = SEED["rao_11_5"]["original"]
-    periods = res["periods_s"]
-    bem = res["bem"]
-    lines = ["### semisub_1500m: strip theory and potential flow side by side", "",
+    name, bem, periods = res["model"], res["bem"], res["periods_s"]
+    published, table5, wamit = _published(name)
+    lines = [f"### {name}: strip theory and potential flow side by side", "",
              f"Potential flow: the shipped Capytaine database ({bem['panel_m']:g} m panels, one "
              f"closed hull mesh, a lid against irregular frequencies, {bem['n_frequencies']} "
              f"frequencies {bem['omega_min_rad_s']:g}–{bem['omega_max_rad_s']:g} rad/s; its "
              "mesh and physics checks pass, tests/test_shipped_bem.py), with the members' "
              "Morison drag kept and their Ca set to zero.  Strip: Morison + Froude–Krylov "
-             "members, no radiation damping.  Both with the original lines, quasi-static.", "",
-             "| free-decay period [s] | strip | potential | potential vs strip |",
-             "|---|---|---|---|"]
+             "members, no radiation damping.  Both with quasi-static lines.", "",
+             "| free-decay period [s] | strip | potential | potential vs strip |"
+             + (" published |" if published else ""),
+             "|---|---|---|---|" + ("---|" if published else "")]
     for d in STRIP_VS_POTENTIAL_DECAY:
         s, p = res["decay_s"]["strip"][d], res["decay_s"]["potential"][d]
-        lines.append(f"| {d} | {s:.2f} | {p:.2f} | {pct(rel(p, s))} |")
-    lines += ["", "RAOs (frequency domain; surge and heave m/m, pitch deg/m), Table 5 at "
-              f"{SEED['wave_periods_s'][0]:g} s (original lines; in brackets: against Table 5):",
-              "",
-              "| DOF | T [s] | Table 5 | strip | potential |", "|---|---|---|---|---|"]
-    table5_at = int(np.argmin(np.abs(np.asarray(periods) - SEED["wave_periods_s"][0])))
+        pub = ""
+        if published:
+            pub = (f" {published[d]:.1f} (strip {pct(rel(s, published[d]))}, potential "
+                   f"{pct(rel(p, published[d]))}) |")
+        lines.append(f"| {d} | {s:.2f} | {p:.2f} | {pct(rel(p, s))} |{pub}")
+    lines += ["", "RAOs (frequency domain; surge and heave m/m, pitch deg/m)"
+              + (f", Table 5 at {table5['period_s']:g} s (original lines; in brackets: "
+                 "against Table 5):" if table5 else ":"), "",
+              "| DOF | T [s] | Table 5 | strip | potential |" if table5 else
+              "| DOF | T [s] | strip | potential |",
+              "|---|---|---|---|---|" if table5 else "|---|---|---|---|"]
+    at = int(np.argmin(np.abs(np.asarray(periods) - table5["period_s"]))) if table5 else -1
     for n in STRIP_VS_POTENTIAL_RAO:
         for i, t in enumerate(periods):
-            on_seed = i == table5_at
             cells = [f"{res['rao'][h][n][i]:.3f}"
-                     + (f" ({pct(rel(res['rao'][h][n][i], table5[n]))})" if on_seed else "")
+                     + (f" ({pct(rel(res['rao'][h][n][i], table5[n]))})" if i == at else "")
                      for h in ("strip", "potential")]
-            seed = f"{table5[n]:.3f}" if on_seed else "—"
-            lines.append(f"| {n} | {t:.1f} | {seed} | {cells[0]} | {cells[1]} |")
+            seed = (f" {table5[n]:.3f} |" if i == at else " — |") if table5 else ""
+            lines.append(f"| {n} | {t:.1f} |{seed} {cells[0]} | {cells[1]} |")
     am = res["added_mass"]
     lines += ["", "Diagonal added mass (joint coordinates; kg, kg·m²): strip theory (constant) "
-              "and the BEM's A(ω) at the seed's periods and A∞:", "",
+              "and the BEM's A(ω) at the RAO periods, at its lowest frequency and A∞"
+              + (" (WAMIT: the OC4 definition's)" if wamit else "") + ":", "",
               "| DOF | strip | " + " | ".join(f"BEM {t:.1f} s" for t in periods)
-              + " | BEM A∞ |", "|---|---|" + "---|" * (len(periods) + 1)]
+              + f" | BEM {bem['omega_min_rad_s']:g} rad/s | BEM A∞ |"
+              + (" WAMIT |" if wamit else ""),
+              "|---|---|" + "---|" * (len(periods) + 2) + ("---|" if wamit else "")]
     for j, n in enumerate(am["dofs"]):
         lines.append(f"| {n} | {am['strip'][j]:.3g} | "
                      + " | ".join(f"{a[j]:.3g}" for a in am["bem"])
-                     + f" | {am['bem_inf'][j]:.3g} |")
+                     + f" | {am['bem_lowest'][j]:.3g} | {am['bem_inf'][j]:.3g} |"
+                     + (f" {wamit[n]:.3g} |" if wamit and n in wamit else
+                        " — |" if wamit else ""))
     k = am["dofs"].index("heave")
     heave = {h: res["decay_s"][h]["heave"] for h in ("strip", "potential")}
     lines += ["", f"Strip theory's heave added mass is "
@@ -927,3 +945,15 @@ def strip_vs_potential_prose(res: dict) -> list[str]:
               "interaction and to the free surface), and its heave decay period "
               f"{pct(rel(heave['strip'], heave['potential']))} against potential flow's.", ""]
     return lines
+
+
+def _published(name: str) -> tuple[dict | None, dict | None, dict | None]:
+    """(published natural periods [s], Table 5 RAOs with their period, WAMIT added mass [kg])
+    of ``name``, each None where the source gives none."""
+    if name == "oc4_semi":
+        from floatenv.models.oc4_semi import SEED
+
+        return SEED["natural_periods_s"], None, SEED["added_mass_wamit_kg"]
+    from floatenv.models.semisub_1500m import SEED
+
+    return None, {"period_s": SEED["wave_periods_s"][0], **SEED["rao_11_5"]["original"]}, None
