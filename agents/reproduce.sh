@@ -2,7 +2,7 @@
 # Rebuild everything in agents/: PPO training (sequential; n_envs copies from ppo.yml), the five
 # baselines and the PPO evaluation on 30 held-out episodes (seed 0: episode seeds 1e9 … 1e9+29),
 # the results table agents/RESULTS.md.  Usage: agents/reproduce.sh [train|baselines|evaluate|table|v1]
-# v1: SemiBallast-v1 as in agents/SemiBallast-v1/TRAINING.md (3 PPO seeds and SAC, residuals on the
+# v1: SemiBallast-v1 as in agents/SemiBallast-v1/TRAINING.md, protocol 2 (3 PPO seeds and SAC, shaped residuals on the
 # tuned feedback, 4 copies each; the held-out and second-block records; not part of "all")
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,11 +41,11 @@ if [[ $step == v1 ]]; then
   D=agents/SemiBallast-v1
   R=${RUNS:-runs/SemiBallast-v1}
   for seed in 0 1 2; do
-    $BIN/floatenv train $E --config $D/ppo.yml --timesteps 300000 --n-envs 4 --threads 1 \
-      --seed $seed --out $R/ppo_s$seed --checkpoint-every 60000 --validation-episodes 10 --no-progress
+    $BIN/floatenv train $E --config $D/ppo_v2.yml --timesteps 250000 --n-envs 4 --threads 1 \
+      --seed $seed --out $R/ppo_s$seed --checkpoint-every 50000 --validation-episodes 10 --no-progress
   done
-  $BIN/floatenv train $E --config $D/sac.yml --timesteps 200000 --n-envs 4 --threads 1 \
-    --seed 0 --out $R/sac_s0 --checkpoint-every 50000 --validation-episodes 10 --no-progress
+  $BIN/floatenv train $E --config $D/sac_v2.yml --timesteps 120000 --n-envs 4 --threads 1 \
+    --seed 0 --out $R/sac_s0 --checkpoint-every 40000 --validation-episodes 10 --no-progress
   $BIN/python -m floatenv.control.runs $R $D   # picks the seed by the declared rule, copies it
   $BIN/floatenv evaluate $E --policy $D/policy.zip --episodes 100 --seed 0 --json > $D/evaluation.json
   $BIN/floatenv evaluate $E --policy $D/sac/policy.zip --episodes 100 --seed 0 --json \

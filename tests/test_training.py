@@ -105,7 +105,8 @@ def test_subprocess_training_two_envs(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["SparBallast", "SparTension", "SemiBallast", "SemiTension"])
+@pytest.mark.parametrize("name", ["SparBallast", "SparTension", "SemiBallast", "SemiTension",
+                                  "SemiBallast-v1"])
 def test_trained_agent_stays_at_rest_in_still_water(name, tmp_path):
     """A shipped agent in still water without wind from the nominal design (computed afresh,
     not read from the recorded still_water.json): the platform stays at rest — heave under
@@ -119,7 +120,7 @@ def test_trained_agent_stays_at_rest_in_still_water(name, tmp_path):
     agent = Path(__file__).resolve().parents[1] / "agents" / name
     for f in ("policy.zip", "vecnormalize.pkl"):
         shutil.copy(agent / f, tmp_path / f)
-    out = still_water(tmp_path, f"floatenv/{name}-v0")
+    out = still_water(tmp_path, f"floatenv/{name}" + ("" if "-v" in name else "-v0"))
     assert out["terminated"] is None
     assert out["max_heave_m"] < 0.01 and out["max_tilt_rad"] < math.radians(0.1), out
     assert at_rest(out)

@@ -17,8 +17,10 @@ floatenv/SemiBallast-v1:
   policy_kwargs: dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-2.0)
   enable_switch: false
   prior: feedback
+  residual_scale: 0.5
+  residual_projection: no-circulation
   algorithm: ppo
-  n_timesteps: 300000
+  n_timesteps: 250000
   env_kwargs:
     start_state:
     - -0.45897839367950133

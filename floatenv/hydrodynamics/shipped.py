@@ -20,10 +20,11 @@ MODELS = ("deepcwind_spar", "oc3_hywind", "otec_spar", "semisub_1500m", "spar_he
 """Models with a shipped potential-flow database (each checked by tests/test_shipped_bem.py)."""
 
 PENDING = {
-    "oc4_semi": "its 3 m-panel database failed the Haskind check (heave 9.6 % of the peak "
-                "damping off at 1.3 rad/s, surge and sway 4.5–5.9 % everywhere: the panels "
-                "are too coarse for the 6.5 m columns); the 2 m-panel database of "
-                "oc4_semi.BEM_RESOLUTION is not shipped yet",
+    "oc4_semi": "its databases fail the checks: 3 m panels the Haskind check (heave 9.6 % "
+                "of the peak damping off at 1.3 rad/s, surge and sway 4.5–5.9 %); 2 m panels "
+                "(4 506 panels, 2026-12-24) the Haskind check in heave (7.8 % at 1.275 rad/s) "
+                "and the Ogilvie check in yaw (11.7 %); the 1.6 m pontoons and braces are "
+                "barely resolved by such panels (issue 16, item 4)",
 }
 """Models whose potential flow is built (:func:`source`) but not shipped: why."""
 

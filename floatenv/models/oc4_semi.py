@@ -31,7 +31,7 @@ radiation damping) or ``potential`` — a Capytaine database (``models/oc4_semi/
 columns, base columns, pontoons and braces as one closed mesh with the internal faces removed,
 a lid in the column waterplanes): excitation, A∞ and Cummins radiation memory (``radiation``);
 the members then keep Morison drag and the heave plates their axial drag only.  Not shipped
-yet: the 3 m-panel database fails the Haskind check
+yet: the 3 m- and 2 m-panel databases fail the Haskind check
 (:data:`floatenv.hydrodynamics.shipped.PENDING`), so ``potential`` is refused with that reason.
 """
 
@@ -116,9 +116,10 @@ PARAMS = (
           choices=("state_space", "convolution")),
 )
 
-#: BEM settings of the database (models/oc4_semi/bem/): the semis' frequency grid
-#: (SEMI_BEM_OMEGAS), 2 m panels at depth (2 253 panels; 10 around a 6.5 m main column: the
-#: 3 m mesh, 7 around it, failed the Haskind check by 4.5–9.6 %), 200 m of water
+#: BEM settings of the database (models/oc4_semi/bem/; none passes the checks yet:
+#: floatenv.hydrodynamics.shipped.PENDING): the semis' frequency grid (SEMI_BEM_OMEGAS), 2 m
+#: panels at depth (4 506 panels with the waterline refinement; the 3 m mesh failed the Haskind
+#: check by 4.5–9.6 %, this one by 7.8 % in heave at 1.275 rad/s), 200 m of water
 BEM_OMEGAS = SEMI_BEM_OMEGAS  # rad/s (floatenv.models.common)
 BEM_RESOLUTION = 2.0  # m
 

@@ -16,8 +16,10 @@ floatenv/SemiBallast-v1:
   policy_kwargs: dict(net_arch=[256, 256])
   enable_switch: false
   prior: feedback
+  residual_scale: 0.5
+  residual_projection: no-circulation
   algorithm: sac
-  n_timesteps: 200000
+  n_timesteps: 120000
   env_kwargs:
     start_state:
     - -0.45897839367950133
