@@ -45,7 +45,15 @@ MODELS = [
     ("otec_spar", {}),
     ("otec_spar", {"radiation": "convolution"}),
     ("swath_usv", {"hydrodynamics": "potential"}),  # convolution (the model's choice)
+    ("semisub_1500m", {"hydrodynamics": "potential"}),
+    ("semisub_1500m", {"hydrodynamics": "potential", "radiation": "convolution"}),
 ]
+
+
+def test_every_shipped_database_takes_part():
+    from floatenv.hydrodynamics import shipped
+
+    assert set(shipped.MODELS) <= {name for name, _ in MODELS}
 
 
 def model_id(case) -> str:
