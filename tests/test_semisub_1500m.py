@@ -353,3 +353,25 @@ def test_potential_rao_at_11_5_s_against_table5(potential):
     seed = SEED["rao_11_5"]["original"]
     assert r.dof("heave")[0] == pytest.approx(seed["heave"], rel=0.10)
     assert np.degrees(r.dof("pitch")[0]) == pytest.approx(seed["pitch"], rel=0.20)
+
+
+def test_semi_environment_with_potential_flow_and_its_sea_limit():
+    """SemiBallast-v0 with the shipped database: a Tp 15 s JONSWAP sea runs; the steepest sea
+    of its range (Tp 7 s, Pierson–Moskowitz: 12 % of its variance above the database's last
+    frequency, 1.6 rad/s; 5 % allowed) is refused with the range that would work."""
+    import gymnasium as gym
+
+    import floatenv  # noqa: F401
+
+    env = gym.make("floatenv/SemiBallast-v0",
+                   model_params={"hydrodynamics": "potential"}).unwrapped
+    try:
+        env.reset(seed=1, options={"sea_state": {"hs": 6.0, "tp": 15.0, "gamma": 5.0}})
+        for _ in range(3):
+            obs, _, term, trunc, info = env.step(np.zeros(env.action_space.shape, np.float32))
+        assert not term and not trunc and np.all(np.isfinite(obs)), info
+        with pytest.raises(ValueError, match=r"above the last BEM frequency 1\.6 rad/s.*at "
+                                             r"most 5 % of its variance"):
+            env.reset(seed=1, options={"sea_state": {"hs": 4.0, "tp": 7.0, "gamma": 1.0}})
+    finally:
+        env.close()

@@ -399,5 +399,9 @@ def _default_settings(built: BuiltModel, bem: BemSpec, headings: tuple[float, ..
 #: frequencies 0.05–1.6 rad/s, 0.025 rad/s apart (periods 3.9–126 s; waves of ≥ 8 lengths of
 #: their 3 m panels).  The spacing resolves the interference of the columns' radiated waves
 #: (A and B swing by a factor 5 between 0.75 and 1.2 rad/s on semisub_1500m): at 0.05 rad/s
-#: above 0.4 rad/s the Ogilvie check of A(ω) against B(ω) failed there (pitch 6.9 %)
+#: above 0.4 rad/s the Ogilvie check of A(ω) against B(ω) failed there (pitch 6.9 %).  Grids
+#: reaching further failed the same check at their upper end on semisub_1500m's 3 m mesh:
+#: to 2.4 rad/s yaw 7.1 % (at the last point, B rising 60 % over the last two), to 2.2 rad/s
+#: sway 5.7 % (2026-12-24).  So the semis' potential flow takes irregular seas with at most
+#: 5 % of their variance above 1.6 rad/s (Pierson–Moskowitz: Tp ≥ 8.7 s, 2.22 ωp ≤ 1.6 rad/s)
 SEMI_BEM_OMEGAS = np.round(np.arange(0.05, 1.6001, 0.025), 6)
