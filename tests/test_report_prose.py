@@ -278,10 +278,10 @@ def semisub_constants() -> list:
     from floatenv.models import oc4_semi, semisub_1500m
 
     return [semisub_1500m.SEED, oc4_semi.SEED, semisubs.DYNAMIC_LINE_RAO_11_5,
-            semisubs.BEM_CHECK_11_5, semisubs.FORCED_FAIRLEAD, semisubs.SURGE_DECAY,
+            semisubs.FORCED_FAIRLEAD, semisubs.SURGE_DECAY,
             semisubs.TABLE_POSES, semisubs.PERIODS.tolist(), semisubs.OC4_RELEASES,
             # derived from the named constants alone
-            semisubs.bem_check_excess(), semisubs.table5_spread()]
+            semisubs.table5_spread()]
 
 
 def _render_semisubs(res: dict) -> list[str]:

@@ -331,7 +331,7 @@ def test_potential_heave_decay_period_is_the_linear_one(potential):
     try:
         system = linearise(sim)
         k = system.index("heave")
-        term = next(t for t in sim.terms if t.frequency_terms(1.0, 0.0) is not None)
+        term = sim.term("potential")
         a_inf = term.added_mass[2, 2]
 
         def residual(period: float) -> float:

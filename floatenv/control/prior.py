@@ -75,10 +75,11 @@ class FeedbackPrior:
             raise ValueError(f"prior feedback: residual_projection must be one of "
                              f"{', '.join(PROJECTIONS)} and residual_scale in (0, 1], got "
                              f"{self.projection!r} and {self.scale!r}")
-        self.map = self.scale * np.eye(len(env.actuators.max_rate))
-        if self.projection == "no-circulation":
-            self.map = self.scale * circulation_free(env.actuators.incidence,
-                                                     env.actuators.max_rate)
+        act = env.actuators
+        #: the residual's map, None when it is the identity (the pre-shaping path, unchanged)
+        self.map = None if self.projection == "none" and self.scale == 1.0 else self.scale * (
+            circulation_free(act.incidence, act.max_rate) if self.projection == "no-circulation"
+            else np.eye(len(act.max_rate)))
 
     def __call__(self) -> np.ndarray:
         """The controller's command for the coming control step (call once per step)."""
@@ -89,10 +90,9 @@ class FeedbackPrior:
     def command(self, residual: np.ndarray) -> np.ndarray:
         """The actuators' command of the coming control step for the policy's ``residual``
         (advances the controller: call once per step)."""
-        r = np.asarray(residual, np.float64).reshape(-1)
-        if self.projection != "none" or self.scale != 1.0:
-            r = self.map @ r
-        return with_residual(self(), r)
+        if self.map is not None:
+            residual = self.map @ np.asarray(residual, np.float64).reshape(-1)
+        return with_residual(self(), residual)
 
 
 def circulation_free(incidence: np.ndarray, max_rate: np.ndarray) -> np.ndarray:

@@ -37,18 +37,6 @@ DYNAMIC_LINE_RAO_11_5 = {
     "a": {"surge": 0.4410, "heave": 0.3006, "pitch": 0.7103},
     "b": {"surge": 0.4502, "heave": 0.3133, "pitch": 0.7273},
 }
-#: models/semisub_1500m/README.md, Capytaine check at T = 11.5 s: heave excitation X3 [MN/m]
-#: and heave added mass A33 [10⁶ kg] of the finest mesh (3 m panels) and of the strip model.
-BEM_CHECK_11_5 = {"panel_m": 3.0, "bem": {"X3": 10.46, "A33": 80.9},
-                  "strip": {"X3": 13.56, "A33": 131.8}}
-
-
-def bem_check_excess() -> dict[str, float]:
-    """Strip over BEM at 11.5 s, (strip − BEM)/BEM of X3 and A33 (:data:`BEM_CHECK_11_5`)."""
-    b = BEM_CHECK_11_5
-    return {q: rel(b["strip"][q], b["bem"][q]) for q in ("X3", "A33")}
-
-
 def table5_spread() -> float:
     """Largest relative spread of a Table 5 RAO over the three compositions."""
     from floatenv.models.semisub_1500m import SEED
@@ -418,8 +406,15 @@ def _trend_prose(res: dict) -> list[str]:
                        strict=True):
         lines.append(f"| {t} | {f[0] / 1e6:.3f} | {z[0] / 1e6:.2f} | {f[2] / 1e6:.3f} | "
                      f"{z[2] / 1e6:.2f} | {f[4] / 1e6:.1f} | {z[4] / 1e6:.0f} |")
-    bem = BEM_CHECK_11_5
-    over_x3, over_a33 = bem_check_excess().values()
+    svp = res.get("strip_vs_potential", {}).get("semisub_1500m")
+    bem_check = ""
+    if svp:  # the shipped database (section "strip theory and potential flow side by side")
+        am = svp["added_mass"]
+        k = am["dofs"].index("heave")
+        over = rel(am["strip"][k], am["bem"][0][k])
+        bem_check = (f" Against the shipped potential-flow database (below) the strip heave "
+                     f"added mass at {svp['periods_s'][0]:.1f} s is {pct(over)}, so the strip "
+                     "heave RAO is close to Table 5 partly through compensating errors.")
     lines += [
         "",
         f"RAO = F/Z for each DOF (the coupling is weak). From {t0} to {t1} s: surge F1 "
@@ -442,12 +437,7 @@ def _trend_prose(res: dict) -> list[str]:
         f"{trend(rao['pitch'][0], rao['pitch'][-1])}. We did not tune coefficients to reverse "
         f"these trends. (Table 3 says H = {SEED['wave_height_m']:.0f} m, the text \"amplitude "
         f"of {SEED['wave_height_m']:.0f} m\"; in a linear model that changes no RAO, only the "
-        f"small drag part.) A Capytaine check at {t0} s (`models/semisub_1500m/README.md`, "
-        f"{bem['panel_m']:.0f} m panels, not yet mesh-converged in heave): the strip heave "
-        f"force and heave added mass are ≈ {100 * over_x3:.0f} % and ≈ {100 * over_a33:.0f} % "
-        + ("above" if min(over_x3, over_a33) > 0 else "off")
-        + " the BEM values, so the strip heave RAO is close to Table 5 partly through "
-        "compensating errors.",
+        f"small drag part.)" + bem_check,
         "",
         "![RAO](semisub_1500m_rao.png)",
         "",
@@ -871,7 +861,7 @@ def strip_vs_potential(name: str = "semisub_1500m") -> dict:
             mass[hydro] = system.mass
             axes = np.asarray(system.axes)
             if hydro == "potential":
-                term = next(t for t in sim.terms if t.frequency_terms(1.0, 0.0) is not None)
+                term = sim.term("potential")
                 a_inf = term.added_mass[np.ix_(axes, axes)]
                 a_bem = [term.frequency_terms(w, 0.0)[0][np.ix_(axes, axes)]
                          for w in (*(2 * np.pi / periods), omegas[0])]
