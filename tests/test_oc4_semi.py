@@ -84,3 +84,25 @@ def test_linearised_periods_against_published(oc4, make_sim):
 def test_free_decay_periods(oc4, dof, offset, duration, tol):
     r = free_decay(oc4, dof, offset=offset, duration=duration)
     assert r.period_s == pytest.approx(SEED["natural_periods_s"][dof], rel=tol)
+
+
+def test_potential_path_meshes_the_columns_and_keeps_the_slender_members(oc4):
+    """hydrodynamics=potential (not shipped: PENDING): the columns and base columns form the
+    BEM mesh, which passes the mesh checks (watertight, volumes, no duplicate or internal
+    panel, its hydrostatics against floatenv's); they keep Morison drag only, while the 1.6 m
+    pontoons and braces keep Froude–Krylov and Ca = 1."""
+    pytest.importorskip("capytaine", reason="capytaine (optional 'bem' extra) not installed")
+    from floatenv.hydrodynamics import bem, mesh_checks
+    from floatenv.models.oc4_semi import BEM_GEOMS, bem_settings, potential_sidecar
+
+    s = bem_settings()
+    assert s.geoms == BEM_GEOMS
+    body = bem.hull_mesh(oc4, s.geoms, s.resolution, omega_max=float(max(s.omegas)))
+    report = mesh_checks.check_mesh(oc4, body, body.floatenv_surface,
+                                    bem.hull_parts(oc4, s.geoms), s.resolution, s.geoms)
+    assert all(r["ok"] for r in report.values())
+    sidecar = potential_sidecar(oc4.hydro)
+    for m in sidecar.members:
+        meshed = m.geom in BEM_GEOMS
+        assert (m.Ca == 0.0) == meshed and m.froude_krylov != meshed and m.Cd > 0, m.geom
+    assert all(p.added_mass == "none" and p.Cd > 0 for p in sidecar.plates)

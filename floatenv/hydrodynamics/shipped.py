@@ -20,11 +20,9 @@ MODELS = ("deepcwind_spar", "oc3_hywind", "otec_spar", "semisub_1500m", "spar_he
 """Models with a shipped potential-flow database (each checked by tests/test_shipped_bem.py)."""
 
 PENDING = {
-    "oc4_semi": "its databases fail the checks: 3 m panels the Haskind check (heave 9.6 % "
-                "of the peak damping off at 1.3 rad/s, surge and sway 4.5–5.9 %); 2 m panels "
-                "(4 506 panels, 2026-12-24) the Haskind check in heave (7.8 % at 1.275 rad/s) "
-                "and the Ogilvie check in yaw (11.7 %); the 1.6 m pontoons and braces are "
-                "barely resolved by such panels (issue 16, item 4)",
+    "oc4_semi": "its databases fail the checks: Haskind in heave (7.1 % at 1.3 rad/s) and "
+                "Ogilvie in yaw (12.7 %) with 2 m panels on the columns; the panel sizes and "
+                "meshes tried are in models/oc4_semi/README.md",
 }
 """Models whose potential flow is built (:func:`source`) but not shipped: why."""
 

@@ -27,12 +27,18 @@ Heave plates: the base columns carry axial added mass ρD³/3 each (a disc; toge
 against WAMIT's 1.47·10⁷ kg) and axial drag with ``plate_cd`` (default 4.8) on the disc area.
 
 Hull hydrodynamics (``hydrodynamics``): ``strip`` (default; Morison strips and heave plates, no
-radiation damping) or ``potential`` — a Capytaine database (``models/oc4_semi/bem/``: the
-columns, base columns, pontoons and braces as one closed mesh with the internal faces removed,
-a lid in the column waterplanes): excitation, A∞ and Cummins radiation memory (``radiation``);
-the members then keep Morison drag and the heave plates their axial drag only.  Not shipped
-yet: the 3 m- and 2 m-panel databases fail the Haskind check
-(:data:`floatenv.hydrodynamics.shipped.PENDING`), so ``potential`` is refused with that reason.
+radiation damping) or ``potential`` — a Capytaine database (``models/oc4_semi/bem/``) of the
+large-volume members, the main column and the three offset columns on their base columns
+(:data:`BEM_GEOMS`), meshed as one closed surface with the internal faces removed and a lid in
+the column waterplanes: their excitation, A∞ and Cummins radiation memory (``radiation``).  The
+pontoons and braces (D 1.6 m, kD ≤ 0.4 below 1.6 rad/s: slender) stay Morison members with
+their Froude–Krylov force and strip added mass (Ca = 1) beside the BEM (the split HydroDyn
+makes with ``PropPot``; the OC4 reference WAMIT model meshes them too, which 2 m panels cannot
+resolve: such meshes failed the Haskind check here).  Every member keeps its Morison drag, the
+heave plates their axial drag.  Neglected: the pontoons' and braces' diffraction interaction
+with the columns.  Not shipped yet: the database fails the Haskind check in heave and the
+Ogilvie check in yaw (:data:`floatenv.hydrodynamics.shipped.PENDING`), so ``potential`` is
+refused with that reason.
 """
 
 from __future__ import annotations
@@ -109,17 +115,21 @@ PARAMS = (
     Param("hydrostatics", "linear", "", "linear | nonlinear (instantaneous wetted surface)",
           choices=("linear", "nonlinear")),
     Param("hydrodynamics", "strip", "", "strip (Morison + heave plates) | potential (Capytaine "
-          "BEM + radiation memory, no database shipped yet: "
-          "refused with the reason)", choices=("strip", "potential")),
+          "BEM of the columns + radiation memory, pontoons and braces Morison members; no "
+          "database shipped yet: refused with the reason)", choices=("strip", "potential")),
     Param("radiation", "state_space", "", "radiation memory of the potential path: "
           "state_space (fitted) | convolution (ring buffer)",
           choices=("state_space", "convolution")),
 )
 
+#: The large-volume members in the BEM mesh (main column, offset columns, base columns); the
+#: pontoons and braces stay Morison members under ``hydrodynamics=potential``.
+BEM_GEOMS = ("main_column", "upper_column_1", "upper_column_2", "upper_column_3",
+             "base_column_1", "base_column_2", "base_column_3")
+
 #: BEM settings of the database (models/oc4_semi/bem/; none passes the checks yet:
 #: floatenv.hydrodynamics.shipped.PENDING): the semis' frequency grid (SEMI_BEM_OMEGAS), 2 m
-#: panels at depth (4 506 panels with the waterline refinement; the 3 m mesh failed the Haskind
-#: check by 4.5–9.6 %, this one by 7.8 % in heave at 1.275 rad/s), 200 m of water
+#: panels on the columns (2 594 + 396 lid panels, 10 min on one core), 200 m of water
 BEM_OMEGAS = SEMI_BEM_OMEGAS  # rad/s (floatenv.models.common)
 BEM_RESOLUTION = 2.0  # m
 
@@ -128,7 +138,17 @@ def bem_settings():
     """The shipped database's settings (:class:`floatenv.hydrodynamics.bem.BemSettings`)."""
     from floatenv.hydrodynamics.bem import BemSettings
 
-    return BemSettings(tuple(BEM_OMEGAS), BEM_RESOLUTION)
+    return BemSettings(tuple(BEM_OMEGAS), BEM_RESOLUTION, geoms=BEM_GEOMS)
+
+
+def potential_sidecar(hydro):
+    """The strip sidecar for ``hydrodynamics=potential``: the members in the BEM mesh
+    (:data:`BEM_GEOMS`) keep their Morison drag only (the database gives their added mass and
+    wave excitation), the heave plates their axial drag only; the pontoons and braces keep
+    everything."""
+    return replace(hydro, members=tuple(replace(m, Ca=0.0, Ca2=0.0, froude_krylov=False)
+                                        if m.geom in BEM_GEOMS else m for m in hydro.members),
+                   plates=tuple(replace(p, added_mass="none") for p in hydro.plates))
 
 
 def bem_reference() -> BuiltModel:
@@ -201,10 +221,8 @@ def build_oc4_semi(mooring: str = "static", turbine: str = "true", plate_cd: flo
     hydro = hydro.with_settings(hydrostatics=hydrostatics)
     plates = tuple(type(p)(**{**p.__dict__, "Cd": float(plate_cd)}) for p in hydro.plates)
     hydro = type(hydro)(**{**hydro.__dict__, "plates": plates})
-    if hydrodynamics == "potential":  # BEM: members keep Morison drag, plates axial drag
-        hydro = replace(hydro, members=tuple(replace(m, Ca=0.0, Ca2=0.0, froude_krylov=False)
-                                             for m in hydro.members),
-                        plates=tuple(replace(p, added_mass="none") for p in hydro.plates))
+    if hydrodynamics == "potential":
+        hydro = potential_sidecar(hydro)
     params = {"mooring": mooring, "turbine": turbine, "plate_cd": plate_cd,
               "mooring_method": mooring_method, "hydrostatics": hydrostatics,
               "hydrodynamics": hydrodynamics, "radiation": radiation}

@@ -827,9 +827,11 @@ def strip_vs_potential(name: str = "semisub_1500m") -> dict:
     periods, frequency-domain RAOs (the linear solver; potential flow adds A(ω) − A∞ and
     B(ω)) and the diagonal added mass.
 
-    Added mass in the joint coordinates: strip A = M_strip − M_potential + A∞ (the potential
-    path zeroes the members' Ca, so M_potential = M_rigid + A∞); BEM A(ω) at each period, at
-    the lowest BEM frequency, and A∞.  Empty when no database is shipped."""
+    Added mass of the whole hull in the joint coordinates: strip A = M_strip − M_potential + A∞
+    + A_M (the potential path zeroes the Ca of the BEM's members, so M_potential = M_rigid + A∞
+    + A_M, A_M the strip added mass of the members outside the BEM mesh: oc4_semi's pontoons
+    and braces, none on semisub_1500m); potential A(ω) + A_M at each period, at the lowest BEM
+    frequency, and A∞ + A_M.  Empty when no database is shipped."""
     import importlib
 
     from floatenv.analysis.decay import free_decay
@@ -862,8 +864,10 @@ def strip_vs_potential(name: str = "semisub_1500m") -> dict:
             axes = np.asarray(system.axes)
             if hydro == "potential":
                 term = sim.term("potential")
-                a_inf = term.added_mass[np.ix_(axes, axes)]
-                a_bem = [term.frequency_terms(w, 0.0)[0][np.ix_(axes, axes)]
+                ix = np.ix_(axes, axes)
+                a_morison = sim.term("hydro").added_mass[ix]  # members outside the mesh
+                a_inf = term.added_mass[ix] + a_morison
+                a_bem = [term.frequency_terms(w, 0.0)[0][ix] + a_morison
                          for w in (*(2 * np.pi / periods), omegas[0])]
         finally:
             sim.close()
@@ -871,7 +875,8 @@ def strip_vs_potential(name: str = "semisub_1500m") -> dict:
     res["added_mass"] = {"dofs": [DOF_NAMES[i] for i in axes],
                          "strip": np.diag(a_strip).tolist(), "bem_inf": np.diag(a_inf).tolist(),
                          "bem": [np.diag(a).tolist() for a in a_bem[:-1]],
-                         "bem_lowest": np.diag(a_bem[-1]).tolist()}
+                         "bem_lowest": np.diag(a_bem[-1]).tolist(),
+                         "morison": np.diag(a_morison).tolist()}
     return res
 
 
@@ -887,8 +892,12 @@ def strip_vs_potential_prose(res: dict) -> list[str]:
              f"closed hull mesh, a lid against irregular frequencies, {bem['n_frequencies']} "
              f"frequencies {bem['omega_min_rad_s']:g}–{bem['omega_max_rad_s']:g} rad/s; its "
              "mesh and physics checks pass, tests/test_shipped_bem.py), with the members' "
-             "Morison drag kept and their Ca set to zero.  Strip: Morison + Froude–Krylov "
-             "members, no radiation damping.  Both with quasi-static lines.", "",
+             "Morison drag kept and the Ca of those in the mesh set to zero"
+             + ("; the pontoons and braces (D 1.6 m) are not in the mesh and stay Morison "
+                "members with Froude–Krylov force and Ca = 1 (their strip added mass is in the "
+                "BEM columns below)" if any(res["added_mass"].get("morison", ())) else "")
+             + ".  Strip: Morison + Froude–Krylov members, no radiation damping.  Both with "
+             "quasi-static lines.", "",
              "| free-decay period [s] | strip | potential | potential vs strip |"
              + (" published |" if published else ""),
              "|---|---|---|---|" + ("---|" if published else "")]
