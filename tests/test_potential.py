@@ -183,8 +183,9 @@ def test_long_wave_limit_below_the_grid_and_taper_above(spar_flow):
 
 def test_the_environment_seas_are_covered(spar_flow):
     """The steepest sea of the spar environments (Tp 6 s, 4 ω_p = 4.2 rad/s > ω_N = 2.5): the
-    tail beyond ω_N carries less than 5 % of the variance, so it runs; a regular wave there
-    is refused, naming the periods that work; so is a white-noise band mostly above ω_N."""
+    tail beyond ω_N carries less than 5 % of any motion's variance, so it runs; a regular wave
+    there is refused, naming the periods that work; so is a white-noise band mostly above
+    ω_N, naming the motion."""
     built, flow = spar_flow
     sea = SeaState.irregular("jonswap", hs=2.0, tp=6.0, depth=built.depth, gamma=5.0,
                              n_components=40, heading=np.radians(-20.0))
@@ -194,8 +195,10 @@ def test_the_environment_seas_are_covered(spar_flow):
         flow.check_sea(SeaState.regular(0.5, 2.0, built.depth))
     white = SeaState.irregular("white", hs=0.2, tp=2.0, depth=built.depth, n_components=40,
                                omega_band=(2.0, 4.0))
-    with pytest.raises(ValueError, match=r"% of the sea's variance lies above the last BEM "
-                                         r"frequency 2.5 rad/s"):
+    assert max(flow.tail_shares(sea).values()) < 0.05
+    with pytest.raises(ValueError, match=r"waves above the last BEM frequency 2.5 rad/s, .* "
+                                         r"would carry [0-9.]+ % of its \w+ motion variance "
+                                         r"\(at most 5 % allowed\)"):
         flow.check_sea(white)
 
 

@@ -22,6 +22,7 @@ from floatenv.models.semisub_1500m import (
 from floatenv.mooring import solve_multisegment
 from floatenv.mooring.catenary import SEMISUB_1500M_PRETENSION
 from floatenv.mooring.quasistatic import CatenaryWinch, QuasiStaticMooring
+from floatenv.waves import SeaState
 
 RHO = 1025.0
 HEIGHT = SEED["wave_height_m"]
@@ -355,10 +356,11 @@ def test_potential_rao_at_11_5_s_against_table5(potential):
     assert np.degrees(r.dof("pitch")[0]) == pytest.approx(seed["pitch"], rel=0.20)
 
 
-def test_semi_environment_with_potential_flow_and_its_sea_limit():
-    """SemiBallast-v0 with the shipped database: a Tp 15 s JONSWAP sea runs; the steepest sea
-    of its range (Tp 7 s, Pierson–Moskowitz: 12 % of its variance above the database's last
-    frequency, 1.6 rad/s; 5 % allowed) is refused with the range that would work."""
+def test_semi_environment_with_potential_flow_over_its_sea_range():
+    """SemiBallast-v0 with the shipped database runs the longest and the steepest sea of its
+    range (JONSWAP Tp 15 s; Pierson–Moskowitz Tp 7 s, 11 % of whose variance lies above the
+    database's last frequency, 1.6 rad/s, but < 1 % of any motion's: tail_shares); a regular
+    wave above 1.6 rad/s is refused with the periods that work."""
     import gymnasium as gym
 
     import floatenv  # noqa: F401
@@ -366,12 +368,42 @@ def test_semi_environment_with_potential_flow_and_its_sea_limit():
     env = gym.make("floatenv/SemiBallast-v0",
                    model_params={"hydrodynamics": "potential"}).unwrapped
     try:
-        env.reset(seed=1, options={"sea_state": {"hs": 6.0, "tp": 15.0, "gamma": 5.0}})
-        for _ in range(3):
-            obs, _, term, trunc, info = env.step(np.zeros(env.action_space.shape, np.float32))
-        assert not term and not trunc and np.all(np.isfinite(obs)), info
-        with pytest.raises(ValueError, match=r"above the last BEM frequency 1\.6 rad/s.*at "
-                                             r"most 5 % of its variance"):
-            env.reset(seed=1, options={"sea_state": {"hs": 4.0, "tp": 7.0, "gamma": 1.0}})
+        for sea in ({"hs": 6.0, "tp": 15.0, "gamma": 5.0}, {"hs": 3.0, "tp": 7.0, "gamma": 1.0}):
+            env.reset(seed=1, options={"sea_state": sea})
+            shares = env.sim.term("potential").tail_shares(env.sim.sea)
+            assert max(shares.values()) < 0.01, shares
+            for _ in range(3):
+                obs, _, term, trunc, info = env.step(np.zeros(env.action_space.shape,
+                                                              np.float32))
+            assert not term and not trunc and np.all(np.isfinite(obs)), info
+        with pytest.raises(ValueError, match=r"regular wave of 2\.094 rad/s .* above the last "
+                                             r"BEM frequency 1\.6 rad/s.*periods 3\.927–inf s"):
+            env.sim.set_sea(SeaState.regular(0.5, 3.0, env.sim.built.depth))
     finally:
         env.close()
+
+
+def test_the_tail_treatment_hardly_moves_the_steepest_sea(potential):
+    """The check against the tail treatment itself: the steepest sea of the environments
+    (Pierson–Moskowitz Tp 7 s, Hs 3 m, 11 % of its variance above 1.6 rad/s) with its
+    components above 1.6 rad/s tapered (the default) or removed altogether gives heave and
+    pitch RMS within 2 % over 10 min (tail_shares estimates < 1 % of their variance, 0.5 % of
+    the RMS; removing the waves also removes their Morison drag, which moves surge by
+    several per cent through the drag's low-frequency part, so surge is not compared)."""
+    from floatenv.simulation import Simulation
+
+    full = SeaState.irregular("jonswap", 3.0, 7.0, potential.depth, gamma=1.0, seed=3,
+                              n_components=100)
+    keep = full.omega <= 1.6
+    cut = SeaState.from_components(full.amplitude[keep], full.omega[keep], full.phase[keep],
+                                   full.heading[keep], potential.depth)
+    rms = []
+    for sea in (full, cut):
+        sim = Simulation(potential, sea=sea)
+        try:
+            motions = sim.run(600.0, sample_every=0.5).motions[240:]  # after the ramp
+        finally:
+            sim.close()
+        rms.append(np.sqrt(np.mean((motions - motions.mean(axis=0)) ** 2, axis=0)))
+    for dof in (2, 4):  # heave, pitch
+        assert rms[0][dof] == pytest.approx(rms[1][dof], rel=0.02)

@@ -26,9 +26,12 @@ only (``froude_krylov: false``, ``Ca: 0`` in the sidecar).
   - Above the last BEM frequency ω_N (the panels resolve shorter waves poorly): X(ω_N) tapered
     to zero by a half cosine over one octave, X(ω) = X(ω_N) ½(1 + cos(π(ω/ω_N − 1))) for
     ω_N ≤ ω ≤ 2ω_N (sampled at 8 points, linear in between), zero beyond.  The short waves
-    of an irregular sea's tail thus still act, fading out; a sea is refused if more than
-    :data:`MAX_TAIL_VARIANCE` of its variance lies above ω_N, a regular wave above ω_N
-    always (the error names the periods that work).
+    of an irregular sea's tail thus still act, fading out.  A regular wave above ω_N is
+    refused (the error names the periods that work), and so is an irregular sea whose tail
+    would carry more than :data:`MAX_TAIL_VARIANCE` of some DOF's motion variance
+    (:meth:`PotentialFlowModel.tail_shares`: the tail's excitation held at X(ω_N), an upper
+    bound of the taper, and the motions on the mass line |X|/ω²; a platform's natural
+    frequencies lie far below ω_N, where the response per unit force is ≥ the tail's).
 * Radiation: :func:`floatenv.hydrodynamics.radiation.radiation_model` (state space or direct
   convolution) driven once per physics step with the accepted velocity (``advance``); the
   force is held over the step's integrator stages (explicit in the memory, which varies on
@@ -60,7 +63,13 @@ TAPER_POINTS = 8
 """Samples of the half-cosine taper of the excitation over [ω_N, 2 ω_N]."""
 
 MAX_TAIL_VARIANCE = 0.05
-"""Largest fraction of a sea's variance Σ a²/2 above the last BEM frequency."""
+"""Largest estimated share of a DOF's motion variance from the waves above the last BEM
+frequency (:meth:`PotentialFlowModel.tail_shares`)."""
+
+NEGLIGIBLE_DOF = 1e-6
+"""A DOF whose motion variance is below this fraction of the largest of its kind
+(translations, rotations) is not judged by its tail share (a symmetric hull's sway, roll and
+yaw in head seas)."""
 
 
 class PotentialFlowModel(ForceModel):
@@ -220,30 +229,61 @@ class PotentialFlowModel(ForceModel):
     def check_sea(self, sea: SeaState) -> None:
         """ValueError if a wave component lies outside the database's headings, below its
         frequencies (without the long-wave limit), if a regular wave lies above the last
-        BEM frequency, or if more than MAX_TAIL_VARIANCE of the variance does."""
+        BEM frequency, or if an irregular sea's tail above it would carry more than
+        MAX_TAIL_VARIANCE of a DOF's motion variance (:meth:`tail_shares`)."""
         if len(sea.amplitude) == 0:
             return
         for beta in sea.heading:
             self._heading_weights(float(beta))
         low, high = self.frequency_range()
-        w, a = np.asarray(sea.omega, float), np.asarray(sea.amplitude, float)
+        w = np.asarray(sea.omega, float)
         periods = f"periods {2 * np.pi / high:.4g}–{np.inf if low == 0 else 2 * np.pi / low:.4g} s"
         if np.any(w < low):
             raise ValueError(f"potential flow: wave frequency {w.min():.4g} rad/s is below the "
                              f"BEM range [{low:.4g}, {high:.4g}] rad/s ({periods}) and the "
                              f"database has no waterplane area for the long-wave limit")
-        above = w > high * (1 + 1e-12)
-        if not above.any():
+        if not np.any(w > high * (1 + 1e-12)):
             return
-        share = float((a[above] ** 2).sum() / max((a**2).sum(), 1e-300))
-        if len(w) == 1 or share > MAX_TAIL_VARIANCE:
-            what = (f"a regular wave of {w[0]:.4g} rad/s ({2 * np.pi / w[0]:.4g} s)"
-                    if len(w) == 1 else f"{100 * share:.3g} % of the sea's variance")
-            raise ValueError(f"potential flow: {what} lies above the last BEM frequency "
+        if len(w) == 1:
+            raise ValueError(f"potential flow: a regular wave of {w[0]:.4g} rad/s "
+                             f"({2 * np.pi / w[0]:.4g} s) lies above the last BEM frequency "
                              f"{high:.4g} rad/s, where the excitation is only a tapered "
-                             f"extrapolation: regular waves need {periods}, an irregular sea "
-                             f"at most {100 * MAX_TAIL_VARIANCE:g} % of its variance above "
-                             f"{high:.4g} rad/s (a longer peak period)")
+                             f"extrapolation: regular waves need {periods}")
+        shares = self.tail_shares(sea)
+        dof = max(shares, key=shares.get)
+        if shares[dof] > MAX_TAIL_VARIANCE:
+            raise ValueError(f"potential flow: the sea's waves above the last BEM frequency "
+                             f"{high:.4g} rad/s, where the excitation is only a tapered "
+                             f"extrapolation, would carry {100 * shares[dof]:.3g} % of its "
+                             f"{dof} motion variance (at most {100 * MAX_TAIL_VARIANCE:g} % "
+                             f"allowed): an irregular sea needs less energy above {high:.4g} "
+                             f"rad/s (a longer peak period); regular waves need {periods}")
+
+    def tail_shares(self, sea: SeaState) -> dict[str, float]:
+        """Estimated share of each DOF's motion variance from the components above the last
+        BEM frequency ω_N:
+
+            s_j = Σ_tail a² |X_j(ω_N, β)|² / ω⁴  /  Σ_all a² |X_j(min(ω, ω_N), β)|² / ω⁴
+
+        (the tail's excitation held at its last BEM value, an upper bound of the taper when
+        |X| falls with ω; each component's motion on the mass line |X| / (ω² (M + A)), the
+        response well above the natural frequencies, with M + A common to all components).
+        DOFs whose motion is negligible (:data:`NEGLIGIBLE_DOF`) are left out."""
+        w = np.asarray(sea.omega, float)
+        a = np.asarray(sea.amplitude, float)
+        high = self.frequency_range()[1]
+        x = np.array([self._interpolate(min(float(wm), high), float(bm))
+                      for wm, bm in zip(w, sea.heading, strict=True)])
+        power = (a**2 / w**4)[:, None] * np.abs(x) ** 2
+        total = power.sum(axis=0)
+        tail = power[w > high * (1 + 1e-12)].sum(axis=0)
+        out = {}
+        for group in (slice(0, 3), slice(3, 6)):
+            floor = NEGLIGIBLE_DOF * total[group].max()
+            for j in range(6)[group]:
+                if total[j] > floor and total[j] > 0.0:
+                    out[DOFS[j]] = float(tail[j] / total[j])
+        return out or {"heave": 0.0}
 
     def set_sea(self, sea: SeaState) -> None:
         """Precompute the complex excitation (6, M) of each wave component."""

@@ -402,6 +402,9 @@ def _default_settings(built: BuiltModel, bem: BemSpec, headings: tuple[float, ..
 #: above 0.4 rad/s the Ogilvie check of A(ω) against B(ω) failed there (pitch 6.9 %).  Grids
 #: reaching further failed the same check at their upper end on semisub_1500m's 3 m mesh:
 #: to 2.4 rad/s yaw 7.1 % (at the last point, B rising 60 % over the last two), to 2.2 rad/s
-#: sway 5.7 % (2026-12-24).  So the semis' potential flow takes irregular seas with at most
-#: 5 % of their variance above 1.6 rad/s (Pierson–Moskowitz: Tp ≥ 8.7 s, 2.22 ωp ≤ 1.6 rad/s)
+#: sway 5.7 % (2026-12-24).  Beyond 1.6 rad/s the excitation is tapered
+#: (:mod:`floatenv.hydrodynamics.potential`); the steepest sea of the environments
+#: (Pierson–Moskowitz Tp 7 s, 11 % of its variance above 1.6 rad/s) puts ≤ 0.03 % of the heave,
+#: roll and pitch variance there, ≤ 2 % of any motion's (PotentialFlowModel.tail_shares, any
+#: heading), so every sea of their range runs
 SEMI_BEM_OMEGAS = np.round(np.arange(0.05, 1.6001, 0.025), 6)
