@@ -197,7 +197,7 @@ def test_the_environment_seas_are_covered(spar_flow):
                                omega_band=(2.0, 4.0))
     assert max(flow.tail_shares(sea).values()) < 0.05
     with pytest.raises(ValueError, match=r"waves above the last BEM frequency 2.5 rad/s, .* "
-                                         r"would carry [0-9.]+ % of its \w+ motion variance "
+                                         r"would carry [0-9.]+ % of the \w+ motion's variance "
                                          r"\(at most 5 % allowed\)"):
         flow.check_sea(white)
 

@@ -254,8 +254,8 @@ class PotentialFlowModel(ForceModel):
         if shares[dof] > MAX_TAIL_VARIANCE:
             raise ValueError(f"potential flow: the sea's waves above the last BEM frequency "
                              f"{high:.4g} rad/s, where the excitation is only a tapered "
-                             f"extrapolation, would carry {100 * shares[dof]:.3g} % of its "
-                             f"{dof} motion variance (at most {100 * MAX_TAIL_VARIANCE:g} % "
+                             f"extrapolation, would carry {100 * shares[dof]:.3g} % of the "
+                             f"{dof} motion's variance (at most {100 * MAX_TAIL_VARIANCE:g} % "
                              f"allowed): an irregular sea needs less energy above {high:.4g} "
                              f"rad/s (a longer peak period); regular waves need {periods}")
 
