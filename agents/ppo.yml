@@ -1,5 +1,8 @@
 # PPO hyperparameters of the agents in agents/ (rl-zoo style: floatenv train ENV_ID --config agents/ppo.yml)
 # n_timesteps: bounded by the CPU budget of the run (2 shared cores), not tuned for the best result
+# n_steps is per environment (stable-baselines3): with --n-envs N other than n_envs, scale it so
+#   that n_steps x N stays the rollout tuned here; SparBallast-v0 at 16 x 256 collapsed its
+#   policy, at 16 x 32 its validation curve stayed near best-fixed (README, Performance)
 # env_kwargs: every training episode starts from the best-fixed setting (agents/<Env>/best_fixed.json,
 #   resolved into the agent's config.yml; evaluation starts there too) and 10 % of the episodes are
 #   still water without wind from the nominal design, so that the agent learns to leave a platform

@@ -637,6 +637,8 @@ def histories(sims: Sequence[Simulation], last: int) -> list[History]:
     table = np.concatenate([t for t, _ in tables]) if len(sims) > 1 else tables[0][0]
 
     def rows(values) -> np.ndarray:  # one value per simulation → one per history row
+        if len(sims) == 1:  # broadcast: the same element-wise operations, no copies
+            return np.asarray(values, float)
         return np.repeat(np.asarray(values, float), last, axis=0)
 
     pos, quat = table[:, col["floatenv/body_pos"]], table[:, col["floatenv/body_quat"]]

@@ -31,13 +31,16 @@ MODEL_CASES: list[tuple[str, dict, str]] = [
     ("semisub_1500m", {}, "jonswap"),
     ("oc4_semi", {}, "jonswap"),
 ]
-ENV_CASES: list[tuple[str, int, int | None]] = [
-    ("floatenv/SparBallast-v0", 1, None),
-    ("floatenv/SparTension-v0", 1, None),
-    ("floatenv/SemiBallast-v0", 1, None),
-    ("floatenv/SemiTension-v0", 1, None),
-    ("floatenv/SparBallast-v0", 16, 2),
-    ("floatenv/SemiBallast-v0", 16, 2),
+ENV_CASES: list[tuple[str, int, int | None, dict]] = [
+    ("floatenv/SparBallast-v0", 1, None, {}),
+    ("floatenv/SparBallast-v0", 1, None, {"hydrodynamics": "potential"}),
+    ("floatenv/SparTension-v0", 1, None, {}),
+    ("floatenv/SemiBallast-v0", 1, None, {}),
+    ("floatenv/SemiBallast-v0", 1, None, {"hydrodynamics": "potential"}),
+    ("floatenv/SemiTension-v0", 1, None, {}),
+    ("floatenv/SemiBallast-v1", 1, None, {}),
+    ("floatenv/SparBallast-v0", 16, 2, {}),
+    ("floatenv/SemiBallast-v0", 16, 2, {}),
 ]
 
 
@@ -70,10 +73,13 @@ def main(argv: list[str] | None = None) -> int:
             models.append(rec)
             print(f"{rec['command']}: ratio {rec['ratio']:.3f}", file=sys.stderr)
     if not args.skip_envs:
-        for env_id, n, threads in ENV_CASES:
-            rec = bench_env(env_id, seconds=args.seconds, num_envs=n, threads=threads)
+        for env_id, n, threads, params in ENV_CASES:
+            kwargs = {"model_params": params} if params else None
+            rec = bench_env(env_id, seconds=args.seconds, num_envs=n, threads=threads,
+                            env_kwargs=kwargs)
             vec = f" --n-envs {n} --threads {threads}" if n > 1 else ""
-            rec["command"] = f"floatenv bench-env {env_id}{vec}"
+            extra = "".join(f" --param {k}={v}" for k, v in params.items())
+            rec["command"] = f"floatenv bench-env {env_id}{extra}{vec}"
             envs.append(rec)
             print(f"{rec['command']}: ratio {rec['ratio']:.3f}", file=sys.stderr)
     out = Path(args.out)

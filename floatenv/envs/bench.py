@@ -73,7 +73,8 @@ def bench_env(env_id: str, seconds: float = 6.0, rounds: int = 3,
         info = {"control_dt_s": base.control_dt, "physics_dt_s": base.dt,
                 "substeps": base.substeps, "model": base.scenario.model,
                 "num_envs": num_envs, "threads": env.threads if vector else 1,
-                "backend": base.sim.backend, "resets": state["resets"]}
+                "backend": base.sim.backend, "resets": state["resets"],
+                "hydrodynamics": base.sim.built.params.get("hydrodynamics", "strip")}
         env.close()
         ref.close()
     e, r = float(np.median(ours)), float(np.median(theirs))
