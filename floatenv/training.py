@@ -51,7 +51,13 @@ from typing import Any
 import numpy as np
 
 from floatenv.checks import reject_unknown
-from floatenv.control.prior import PRIORS, PROJECTIONS, FeedbackPrior, feedback_settings
+from floatenv.control.prior import (
+    PRIORS,
+    PROJECTIONS,
+    RESIDUAL_SCALE_RANGE,
+    FeedbackPrior,
+    feedback_settings,
+)
 from floatenv.envs import check_env_id
 from floatenv.envs.base import EVAL_SEED_BASE
 from floatenv.envs.switch import switched
@@ -155,7 +161,7 @@ HYPERPARAM_RULES: dict[str, tuple[str, float, float]] = {
     "enable_switch": ("bool", 0, 0), "policy": ("str", 0, 0), "normalize": ("dict", 0, 0),
     "policy_kwargs": ("dict", 0, 0), "env_kwargs": ("dict", 0, 0),
     "algorithm": ("str", 0, 0), "prior": ("str", 0, 0),
-    "residual_scale": ("float", 1e-3, 1.0), "residual_projection": ("str", 0, 0),
+    "residual_scale": ("float", *RESIDUAL_SCALE_RANGE), "residual_projection": ("str", 0, 0),
     "buffer_size": ("int", 1, 1e9), "learning_starts": ("int", 0, 1e12),
     "tau": ("float", 0.0, 1.0), "train_freq": ("int", 1, 1e9),
     "gradient_steps": ("int", -1, 1e6),
@@ -430,8 +436,16 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
                "seconds": seconds, "env_steps_per_s": int(model.num_timesteps - done) / seconds,
                "threads": threads, "training_curve": str(curve) if curve else None,
                "tensorboard": tb, "algorithm": algorithm, "prior": prior}
-    (out / "training.json").write_text(json.dumps(summary, indent=2) + "\n")
+    # the file names its files relative to its own directory, so a run moved (or shipped in
+    # agents/) still points at them; the returned summary keeps the full paths
+    stored = {k: (str(Path(v).relative_to(out)) if k in RUN_FILES and v else v)
+              for k, v in summary.items()}
+    (out / "training.json").write_text(json.dumps(stored, indent=2) + "\n")
     return summary
+
+
+RUN_FILES = ("policy", "vecnormalize", "config", "training_curve", "tensorboard")
+"""The entries of training.json that name a file or folder of the run (relative to it)."""
 
 
 def algorithm_class(name: str):

@@ -147,9 +147,10 @@ def test_scaled_projected_residual_on_the_ring():
     r = np.array([0.6, -0.3, 0.0])
     expected = with_residual(fb, 0.5 * (r - r.mean()))
     assert np.allclose(prior.command(r), expected, atol=1e-6)
-    for bad in ({"residual_scale": 0.0}, {"residual_scale": 1.5},
-                {"residual_projection": "nullspace"}):
-        with pytest.raises(ValueError, match="residual_projection must be one of"):
+    for bad in ({"residual_scale": 0.0}, {"residual_scale": 1e-4}, {"residual_scale": 1.5},
+                {"residual_projection": "nullspace"}):  # the config's range (0.001–1) holds
+        with pytest.raises(ValueError, match=r"residual_projection must be one of .* and "
+                                             r"residual_scale in \[0.001, 1\]"):
             FeedbackPrior(env, {**SETTINGS, **bad})
 
 

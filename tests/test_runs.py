@@ -18,7 +18,8 @@ def _run(root, name, algorithm, seed, curve):
     (d / "validation_curve.json").write_text(json.dumps(
         {"policy": points, "reference": {"feedback": 0.14}}))
     (d / "training.json").write_text(json.dumps(
-        {"algorithm": algorithm, "seed": seed, "env_steps_per_s": 70.0}))
+        {"algorithm": algorithm, "seed": seed, "env_steps_per_s": 70.0, "policy": "policy.zip",
+         "tensorboard": "tb"}))
     (d / "policy.zip").write_bytes(name.encode())
 
 
@@ -37,6 +38,9 @@ def test_the_lowest_final_cost_ships_and_flatness_is_measured(tmp_path):
     assert (agent / "policy.zip").read_bytes() == b"ppo_s2"
     assert (agent / "sac" / "policy.zip").read_bytes() == b"sac_s0"
     assert json.loads((agent / "runs.json").read_text())["runs"]
+    # training.json names the run's files relative to its folder; the logs stay behind
+    shipped = json.loads((agent / "training.json").read_text())
+    assert shipped["policy"] == "policy.zip" and shipped["tensorboard"] is None
 
 
 def test_no_runs_is_an_error(tmp_path):

@@ -35,6 +35,9 @@ def test_tiny_training_writes_everything(trained):
         assert (out / name).exists(), name
     assert latest_checkpoint(out) is not None
     assert (out / "tb").exists()
+    stored = json.loads((out / "training.json").read_text())  # relative: the run can move
+    assert stored["policy"] == "policy.zip" and stored["tensorboard"] == "tb"
+    assert summary["policy"] == str(out / "policy.zip")
     config = load_config(out / "config.yml", "floatenv/SparBallast-v0")
     assert config["n_steps"] == 64 and config["n_timesteps"] == 128
 

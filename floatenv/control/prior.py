@@ -40,6 +40,9 @@ PRIORS = ("none", "feedback")
 #: what the residual may do ("none": all of [−1, 1]ⁿ; "no-circulation": module docstring)
 PROJECTIONS = ("none", "no-circulation")
 
+RESIDUAL_SCALE_RANGE = (1e-3, 1.0)
+"""Allowed residual_scale (share of full pump rate), in training configs and stored policies."""
+
 
 def feedback_settings(env, env_id: str) -> dict:
     """The tuned trim controller's settings of ``env_id`` (v1: from its tuning record; v0: the
@@ -71,10 +74,11 @@ class FeedbackPrior:
         self.controller = Feedback(env, **self.settings)
         self.scale = float(settings.get("residual_scale", 1.0))
         self.projection = settings.get("residual_projection", "none")
-        if self.projection not in PROJECTIONS or not 0.0 < self.scale <= 1.0:
+        low, high = RESIDUAL_SCALE_RANGE
+        if self.projection not in PROJECTIONS or not low <= self.scale <= high:
             raise ValueError(f"prior feedback: residual_projection must be one of "
-                             f"{', '.join(PROJECTIONS)} and residual_scale in (0, 1], got "
-                             f"{self.projection!r} and {self.scale!r}")
+                             f"{', '.join(PROJECTIONS)} and residual_scale in [{low:g}, "
+                             f"{high:g}], got {self.projection!r} and {self.scale!r}")
         act = env.actuators
         #: the residual's map, None when it is the identity (the pre-shaping path, unchanged)
         self.map = None if self.projection == "none" and self.scale == 1.0 else self.scale * (

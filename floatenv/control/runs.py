@@ -20,6 +20,8 @@ import shutil
 import sys
 from pathlib import Path
 
+from floatenv.training import RUN_FILES
+
 #: a checkpoint in the last FLAT_SHARE of the steps is "flat" within FLAT_TOLERANCE (relative)
 FLAT_SHARE, FLAT_TOLERANCE = 0.30, 0.02
 #: the files of a run that an agent directory keeps
@@ -66,12 +68,25 @@ def ship(runs_dir: Path, agent_dir: Path) -> dict:
             source = runs_dir / chosen["run"] / name
             if source.exists():
                 shutil.copy2(source, target / name)
+        _drop_missing_files(target / "training.json")
     record = {"rule": "final policy with the lowest validation cost, per algorithm "
                       "(TRAINING.md)", "flat": f"every checkpoint in the last "
               f"{100 * FLAT_SHARE:.0f} % within {100 * FLAT_TOLERANCE:.0f} % of the final",
               "runs": runs}
     (agent_dir / "runs.json").write_text(json.dumps(record, indent=2) + "\n")
     return record
+
+
+def _drop_missing_files(path: Path) -> None:
+    """training.json names the run's files relative to its folder: those the agent directory
+    does not keep (the TensorBoard logs) become null."""
+    if not path.exists():
+        return
+    record = json.loads(path.read_text())
+    for key, value in record.items():
+        if key in RUN_FILES and value and not (path.parent / value).exists():
+            record[key] = None
+    path.write_text(json.dumps(record, indent=2) + "\n")
 
 
 def main(argv: list[str] | None = None) -> int:
