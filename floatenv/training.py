@@ -325,6 +325,19 @@ def make_vec_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict | None = 
     return venv
 
 
+def _note_rollout(params: dict, n_envs: int, log) -> None:
+    """A PPO config's ``n_steps`` is per environment (stable-baselines3), so another number of
+    environments than the config's changes the rollout, hence the update: say so (16 × 256
+    instead of 2 × 256 collapsed the SparBallast-v0 policy; README, Performance)."""
+    tuned = int(params.get("n_envs", n_envs))
+    if params["algorithm"] != "ppo" or tuned == n_envs or "n_steps" not in params:
+        return
+    steps = int(params["n_steps"])
+    log(f"note: n_steps {steps} is per environment: {n_envs} environments make rollouts of "
+        f"{steps * n_envs} steps, the config's {tuned} made {steps * tuned}; n_steps "
+        f"{max(steps * tuned // n_envs, 1)} keeps them (a config or override)")
+
+
 def _check_train_args(env_id: str, timesteps: int, n_envs: int, seed: int) -> None:
     check_env_id(env_id)
     if not (isinstance(timesteps, (int, np.integer)) and timesteps >= 1):
@@ -378,6 +391,7 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     _one_thread()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    _note_rollout(params, int(n_envs), log)
     params["n_envs"] = int(n_envs)
     params["n_timesteps"] = int(timesteps)
     kwargs = dict(_literal(params.get("env_kwargs")) or {})

@@ -220,3 +220,18 @@ def test_enable_switch_passes_commands_only_while_on():
     for bad in ([1.0], [0.0, np.nan], [0.0, 1.5]):
         with pytest.raises(ValueError, match="action must"):
             env.step(np.float32(bad))
+
+
+def test_another_number_of_environments_names_the_rollout_it_makes():
+    """n_steps is per environment: 16 environments on a config tuned at 2 × 256 make rollouts
+    of 4 096 steps, and the note gives the n_steps that keeps 512; none for SAC or the
+    config's own number."""
+    from floatenv.training import _note_rollout
+
+    notes: list[str] = []
+    _note_rollout({"algorithm": "ppo", "n_envs": 2, "n_steps": 256}, 16, notes.append)
+    _note_rollout({"algorithm": "ppo", "n_envs": 2, "n_steps": 256}, 2, notes.append)
+    _note_rollout({"algorithm": "sac", "n_envs": 2}, 16, notes.append)
+    assert notes == ["note: n_steps 256 is per environment: 16 environments make rollouts of "
+                     "4096 steps, the config's 2 made 512; n_steps 32 keeps them (a config or "
+                     "override)"]
