@@ -245,8 +245,7 @@ def table(agents: Path) -> str:
         for r in data["results"]:
             n = r.get("num_envs", 1)
             vec = f" (vector env, {n} on {r.get('threads', 1)} threads)" if n > 1 else ""
-            if r.get("hydrodynamics") == "potential" \
-                    or "hydrodynamics=potential" in r.get("command", ""):
+            if r.get("hydrodynamics") == "potential":
                 vec += " (potential flow)"
             lines.append(f"| {r['env_id']}{vec} | {r['model']} | {r['control_dt_s']:g} s = "
                          f"{r['substeps']} × {r['physics_dt_s']:g} s | "
