@@ -120,6 +120,9 @@ VALIDATION_SEED = 500_000_000
 POLICY_FILE = "policy.zip"
 VECNORM_FILE = "vecnormalize.pkl"
 CONFIG_FILE = "config.yml"
+RUN_FILES = ("policy", "vecnormalize", "config", "training_curve", "tensorboard")
+"""The entries of training.json that name a file or folder of the run (relative to it)."""
+
 #: env_kwargs that shape the training episodes only; validation and evaluation leave them out
 TRAINING_ONLY = ("calm_fraction", "calm_weight")
 
@@ -456,10 +459,6 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
               for k, v in summary.items()}
     (out / "training.json").write_text(json.dumps(stored, indent=2) + "\n")
     return summary
-
-
-RUN_FILES = ("policy", "vecnormalize", "config", "training_curve", "tensorboard")
-"""The entries of training.json that name a file or folder of the run (relative to it)."""
 
 
 def algorithm_class(name: str):

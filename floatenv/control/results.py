@@ -356,8 +356,9 @@ def _still_water_lines(env_dir: Path, env_id: str) -> list[str]:
             f"median |action| per actuator {sw.get('median_abs_action', 'not recorded')}"
             + (f", actuators enabled in {100 * sw['enabled_fraction']:.0f} % of the control "
                f"steps" if "enabled_fraction" in sw else "")
-            + f"; at rest (heave < 1 cm, inclination < 0.1°): "
-              f"{'passed' if at_rest(sw) else 'failed'}.", ""]
+            + f"; at rest (heave < {100 * AT_REST_HEAVE:g} cm, inclination < "
+              f"{math.degrees(AT_REST_TILT):g}°): {'passed' if at_rest(sw) else 'failed'}.",
+            ""]
 
 
 def main(argv: list[str] | None = None) -> int:
