@@ -216,3 +216,28 @@ def test_added_mass_limit_bracket_form_when_the_damping_has_not_decayed():
     ds["added_mass_inf"] = (("influenced_dof", "radiating_dof"), 2 * ainf)
     with pytest.raises(bem_checks.DatabaseCheckError, match="'added_mass_limit' failed: heave"):
         bem_checks.check_database(ds, "demo", ("added_mass_limit",))
+
+
+def test_added_mass_limit_bracket_form_when_the_tail_form_matters():
+    """B decreasing steadily at the last frequency but slowly (≈ ω^-0.4, as oc4_semi's yaw):
+    the exponential tail and the power-law tail (none: slower than ω^-1.5) rebuild A(ω)
+    differently, so the grid does not determine the transform and the check takes the
+    bracket form; a doubled A∞ still fails it."""
+    ds = _synthetic()
+    w = ds.omega.values
+    a = ds.added_mass.values.copy()
+    b = ds.radiation_damping.values.copy()
+    a[:, 2, 2] = 5e3 * (1 + 0.2 * np.sin(6 * w))
+    b[:, 2, 2] = 1e3 * w / (1 + w**2) ** 0.7
+    assert np.all(np.diff(b[-5:, 2, 2]) < 0) and b[-1, 2, 2] > 0.5 * b[:, 2, 2].max()
+    ds["added_mass"] = (ds.added_mass.dims, a)
+    ds["radiation_damping"] = (ds.radiation_damping.dims, b)
+    ainf = np.zeros((6, 6))
+    ainf[2, 2] = 5e3
+    ds["added_mass_inf"] = (("influenced_dof", "radiating_dof"), ainf)
+    report = bem_checks.database_report(ds)["added_mass_limit"]
+    assert report["tail_form_sensitivity"]["heave"] > bem_checks.ADDED_MASS_TOLERANCE
+    assert report["ok"] and report["form"]["heave"] == "bracket"
+    ds["added_mass_inf"] = (("influenced_dof", "radiating_dof"), 2 * ainf)
+    with pytest.raises(bem_checks.DatabaseCheckError, match="'added_mass_limit' failed: heave"):
+        bem_checks.check_database(ds, "demo", ("added_mass_limit",))

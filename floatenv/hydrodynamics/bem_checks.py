@@ -60,8 +60,15 @@ wrong unit shows up even when floatenv's time and frequency domains agree with e
     not negligible: A∞ solved at ω = ∞ is then the limit the finite-frequency A(ω) reach.
     The transform needs B(ω) beyond the grid, which the tail of
     :func:`~floatenv.hydrodynamics.radiation.impulse_response` supplies; that is only known
-    when B over the last five frequencies has decayed below 10 % of its peak or decreases
-    steadily.  For a DOF whose B is still above 10 % of its peak there and oscillates (the
+    when B over the last five frequencies has decayed below 10 % of its peak, or decreases
+    steadily *and* the rebuilt A(ω) does not depend on the tail's form: the exponential and
+    the power-law tails of :func:`~floatenv.hydrodynamics.radiation.impulse_response`, both
+    fitted to the same last samples, give A(ω) within the check's 5 % of the spread of each
+    other (``tail_form_sensitivity``; a decay slower than ω^-1.5 gets no power tail, and so
+    differs by the whole tail).  On the spars' surge and pitch, 39–87 % of their peak at ω_N,
+    the two tails agree within 0.1–3.3 %; on oc4_semi's yaw, 51 % of its peak and decaying
+    slower than ω^-1.5, they differ by 74 %.  For a DOF whose B is still above 10 % of its
+    peak there and oscillates, or whose tail's form matters (the
     SWATH's twin-hull interaction resonances go on past its
     16 rad/s, kL = 26), the unknown tail alone changes A by up to
     :math:`\frac{B_{tail}}{\pi\omega}\ln\frac{\omega_N+\omega}{\omega_N-\omega}`, 10–30 % of
@@ -302,21 +309,31 @@ def _haskind(ds: Any) -> dict[str, Any]:
                       f"and the {len(full_circle(ds)[0])} headings resolve |X(β)|²)"}
 
 
-def _tail_known(b: np.ndarray) -> bool:
-    """Whether B beyond the grid follows from the grid: over the last five frequencies B
-    stays below :data:`DECAYED_FRACTION` of its peak, or decreases steadily (a decay the
-    fitted tail extrapolates)."""
+def _decayed(b: np.ndarray) -> bool:
+    """B over the last five frequencies below :data:`DECAYED_FRACTION` of its peak."""
+    return bool(np.abs(b[-5:]).max() <= DECAYED_FRACTION * np.abs(b).max())
+
+
+def _decreasing(b: np.ndarray) -> bool:
+    """B of one sign and decreasing steadily over the last five frequencies."""
     end = b[-5:]
-    if np.abs(end).max() <= DECAYED_FRACTION * np.abs(b).max():
-        return True
     return bool(np.all(np.sign(end) == np.sign(end[-1])) and np.all(np.diff(np.abs(end)) < 0))
+
+
+def _ogilvie(w: np.ndarray, b: np.ndarray, t: np.ndarray, ainf: float,
+             tail: str = "exponential") -> np.ndarray:
+    """A(ω) rebuilt from B(ω) (with the fitted ``tail`` beyond ω_N) and A∞."""
+    from floatenv.hydrodynamics.radiation import added_mass_from_kernel, impulse_response
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        kernel = impulse_response(w, b, t, tail=tail)
+    return added_mass_from_kernel(kernel, t, w, ainf)
 
 
 def _added_mass_limit(ds: Any) -> dict[str, Any]:
     if "added_mass_inf" not in ds:
         return {"ok": True, "skipped": True, "detail": "no A∞ in the database"}
-    from floatenv.hydrodynamics.radiation import added_mass_from_kernel, impulse_response
-
     w, rows = _omegas(ds)
     if len(w) < MIN_KRAMERS_KRONIG_POINTS:
         return {"ok": True, "skipped": True,
@@ -330,30 +347,35 @@ def _added_mass_limit(ds: Any) -> dict[str, Any]:
     active = scale > 1e-3 * group
     t = np.arange(0.0, 4 * 2 * np.pi / w[0], np.pi / (8 * w[-1]))
     upper = w >= np.median(w)
-    errors, last, form = {}, {}, {}
+    errors, last, form, sensitivity = {}, {}, {}, {}
     for j in np.flatnonzero(active):
         spread = np.abs(a[:, j] - ainf[j]).max() + 0.01 * scale[j]
         last[DOFS[j]] = float((a[-1, j] - ainf[j]) / ainf[j])
-        if not _tail_known(b[:, j]):
-            # B has not decayed by ω_N: the tail, hence the Ogilvie transform, is unknown;
-            # bracket form: distance of A∞ outside the range of the upper half's A(ω)
+        a_kk = _ogilvie(w, b[:, j], t, ainf[j])
+        known = _decayed(b[:, j])
+        if not known and _decreasing(b[:, j]):
+            a_power = _ogilvie(w, b[:, j], t, ainf[j], tail="power")
+            sensitivity[DOFS[j]] = float(np.abs(a_power - a_kk)[upper].max() / spread)
+            known = sensitivity[DOFS[j]] <= ADDED_MASS_TOLERANCE
+        if not known:
+            # B has not decayed by ω_N and its tail is not determined by the grid, nor then
+            # the Ogilvie transform; bracket form: distance of A∞ outside the range of the
+            # upper half's A(ω)
             lo, hi = a[upper, j].min(), a[upper, j].max()
             errors[DOFS[j]] = float(max(lo - ainf[j], ainf[j] - hi, 0.0) / spread)
             form[DOFS[j]] = "bracket"
             continue
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)
-            kernel = impulse_response(w, b[:, j], t)
-        a_kk = added_mass_from_kernel(kernel, t, w, ainf[j])
         errors[DOFS[j]] = float(np.abs(a_kk - a[:, j])[upper].max() / spread)
         form[DOFS[j]] = "ogilvie"
     worst = max(errors, key=errors.get) if errors else ""
     e = errors.get(worst, 0.0)
     how = ("A(ω) rebuilt from B(ω) and A∞ (Ogilvie) differs from the BEM's A(ω) by"
            if form.get(worst) == "ogilvie" else
-           "B has not decayed by ω_N (no Ogilvie transform): A∞ lies outside the range of")
+           "B's tail beyond ω_N is unknown (no Ogilvie transform): A∞ lies outside the range "
+           "of")
     return {"ok": e <= ADDED_MASS_TOLERANCE, "error": e, "per_dof_error": errors,
-            "form": form, "A_last_minus_Ainf_relative": last,
+            "form": form, "tail_form_sensitivity": sensitivity,
+            "A_last_minus_Ainf_relative": last,
             "detail": f"{worst}: {how} A(ω) on the upper half of the grid by {100 * e:.3g} % "
                       f"of its spread (allowed {100 * ADDED_MASS_TOLERANCE:g} %); "
                       f"A(ω_N)/A∞ − 1 = {last.get(worst, 0.0):.3g}"}
