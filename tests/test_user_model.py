@@ -235,6 +235,12 @@ def test_flat_layout_and_explicit_name(tmp_path):
                              "anchor": [0, 0, -5]}]}}, r"mooring\.lines\[0\]: a new tendon needs"),
     ({"bem": {"omegas": {"start": 2, "stop": 1, "n": 5}}}, r"bem\.omegas needs start < stop"),
     ({"mooring": {"method": "fast", "lines": []}}, r"mooring\.method must be one of"),
+    ({"mooring": {"line_types": {"chain": {"w": -4.0, "EA": 1e5}}, "lines": []}},
+     r"mooring\.line_types\.chain\.w must be in"),
+    ({"mooring": {"line_types": {"chain": {"w": 4.0}}, "lines": []}},
+     r"mooring\.line_types\.chain needs w .* and EA"),
+    ({"mooring": {"line_types": {"chain": {"w": 4.0, "EA": 1e5, "grade": 3}}, "lines": []}},
+     r"mooring\.line_types\.chain"),
     ({"damping": {"ratios": {"heave": 3}}}, r"damping\.ratios\.heave must be in \[0.0, 2.0\]"),
 ])
 def test_bad_sidecar_names_the_field(tmp_path, sidecar, message):

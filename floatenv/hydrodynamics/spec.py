@@ -33,6 +33,7 @@ import yaml
 
 from floatenv.checks import reject_unknown
 from floatenv.constants import GRAVITY, RHO_SEAWATER
+from floatenv.mooring.catenary import LineType
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
@@ -234,26 +235,23 @@ RADIATION_METHODS = ("state_space", "convolution")
 HYDRODYNAMICS = ("strip", "potential")
 
 
-@dataclass(frozen=True)
-class LineTypeSpec:
-    """A homogeneous line material: submerged weight ``w`` [N/m], axial stiffness ``EA`` [N],
-    optional mass per length [kg/m], nominal diameter [m] and minimum breaking load [N]."""
+#: fields of a ``mooring.line_types`` entry and their allowed ranges [SI]
+LINE_TYPE_RANGES = {"w": (1e-9, 1e12), "EA": (1e-9, 1e15), "mass_per_length": (1e-12, 1e15),
+                    "diameter": (1e-12, 1e15), "MBL": (1e-12, 1e15)}
 
-    name: str
-    w: float
-    EA: float
-    mass_per_length: float | None = None
-    diameter: float | None = None
-    MBL: float | None = None
 
-    def __post_init__(self) -> None:
-        where = f"mooring.line_types.{self.name}"
-        _check_range(f"{where}.w", float(self.w), 1e-9, 1e12)
-        _check_range(f"{where}.EA", float(self.EA), 1e-9, 1e15)
-        for name in ("mass_per_length", "diameter", "MBL"):
-            value = getattr(self, name)
-            if value is not None:
-                _check_range(f"{where}.{name}", float(value), 1e-12, 1e15)
+def line_type_from_dict(name: str, entry: dict) -> LineType:
+    """A ``mooring.line_types`` entry as the catenary solver's
+    :class:`~floatenv.mooring.catenary.LineType`: submerged weight ``w`` [N/m], axial
+    stiffness ``EA`` [N], optional mass per length [kg/m], nominal diameter [m] and minimum
+    breaking load [N]; errors name the sidecar field and its range."""
+    where = f"mooring.line_types.{name}"
+    entry = _keys(entry, set(LINE_TYPE_RANGES), where)
+    if "w" not in entry or "EA" not in entry:
+        raise ValueError(f"{where} needs w [N/m, submerged weight per length] and EA [N]")
+    for field_name, value in entry.items():
+        _check_range(f"{where}.{field_name}", float(value), *LINE_TYPE_RANGES[field_name])
+    return LineType(name, **{k: float(v) for k, v in entry.items()})
 
 
 @dataclass(frozen=True)
@@ -296,7 +294,7 @@ class MooringSpec:
     """The sidecar's ``mooring:`` block: line types, lines and the catenary solver."""
 
     lines: tuple[MooringLineSpec, ...]
-    line_types: dict[str, LineTypeSpec] = field(default_factory=dict)
+    line_types: dict[str, LineType] = field(default_factory=dict)
     method: str = "direct"
 
 
@@ -394,7 +392,7 @@ _LINE_KEYS = {"name", "kind", "fairlead", "anchor", "segments", "length", "EA", 
 
 
 def _mooring_lines(entry: dict, index: int, depth: float,
-                   types: dict[str, LineTypeSpec]) -> list[MooringLineSpec]:
+                   types: dict[str, LineType]) -> list[MooringLineSpec]:
     where = f"mooring.lines[{index}]"
     entry = _keys(entry, _LINE_KEYS, where)
     name = entry.get("name")
@@ -467,12 +465,7 @@ def mooring_from_dict(data: dict, depth: float) -> MooringSpec:
         raise ValueError(f"mooring.method must be one of {MOORING_METHODS}, got {method!r}")
     types = {}
     for tname, entry in (data.get("line_types") or {}).items():
-        entry = _keys(entry, {f.name for f in fields(LineTypeSpec)} - {"name"},
-                      f"mooring.line_types.{tname}")
-        if "w" not in entry or "EA" not in entry:
-            raise ValueError(f"mooring.line_types.{tname} needs w [N/m, submerged weight per "
-                             f"length] and EA [N]")
-        types[str(tname)] = LineTypeSpec(name=str(tname), **entry)
+        types[str(tname)] = line_type_from_dict(str(tname), entry)
     lines: list[MooringLineSpec] = []
     for i, entry in enumerate(data.get("lines") or []):
         lines += _mooring_lines(entry, i, depth, types)

@@ -253,7 +253,7 @@ def _add_mooring(spec: mujoco.MjSpec, body: str, platform: PlatformSpec,
     MuJoCo spatial tendons for ``tendon`` lines; return (tendon names, catenary lines)."""
     if platform.mooring is None:
         return (), ()
-    from floatenv.mooring.catenary import LineType, Segment
+    from floatenv.mooring.catenary import Segment
     from floatenv.mooring.quasistatic import CatenaryLine
 
     try:
@@ -264,9 +264,7 @@ def _add_mooring(spec: mujoco.MjSpec, body: str, platform: PlatformSpec,
     mujoco.mj_kinematics(design, data)
     bid = design.body(body).id
     origin, rot = data.xpos[bid].copy(), data.xmat[bid].reshape(3, 3).copy()
-    types = {k: LineType(k, w=t.w, EA=t.EA, mass_per_length=t.mass_per_length,
-                         diameter=t.diameter, MBL=t.MBL)
-             for k, t in platform.mooring.line_types.items()}
+    types = platform.mooring.line_types
     width = 1e-3 * platform.depth  # drawn tendon radius [m]: visible at any scale
     tendons, catenary = [], []
     for line in platform.mooring.lines:
