@@ -56,6 +56,7 @@ from floatenv.control.prior import (
     PROJECTIONS,
     RESIDUAL_SCALE_RANGE,
     FeedbackPrior,
+    check_environment,
     feedback_settings,
 )
 from floatenv.envs import check_env_id
@@ -480,7 +481,7 @@ def _prior_record(env_id: str, env_kwargs: dict, params: dict) -> dict | None:
     kwargs = {k: v for k, v in env_kwargs.items() if k not in TRAINING_ONLY}
     env = gym.make(env_id, disable_env_checker=True, **kwargs).unwrapped
     try:
-        FeedbackPrior(env, {"tau": 1.0, "ballast_scale": 1.0})  # refuses winch environments
+        check_environment(env)  # before tuning: the winch environments have no trim controller
         return {"kind": prior, **feedback_settings(env, env_id),
                 "residual_scale": float(params.get("residual_scale", 1.0)),
                 "residual_projection": params.get("residual_projection", "none")}

@@ -54,6 +54,15 @@ def feedback_settings(env, env_id: str) -> dict:
     return {"tau": Feedback.tau, "ballast_scale": 0.25}
 
 
+def check_environment(env) -> None:
+    """ValueError unless ``env`` has a trim controller a residual can be added to (the ballast
+    environments; the winch environments have none)."""
+    if not hasattr(env.actuators, "volumes"):
+        raise ValueError("prior feedback: only the ballast environments have a trim "
+                         f"controller to add a residual to ({type(env).__name__} has "
+                         "winches)")
+
+
 class FeedbackPrior:
     """The feedback command of one environment at its current state (module docstring).
 
@@ -64,10 +73,7 @@ class FeedbackPrior:
     def __init__(self, env, settings: dict) -> None:
         from floatenv.control.baselines import Feedback
 
-        if not hasattr(env.actuators, "volumes"):
-            raise ValueError("prior feedback: only the ballast environments have a trim "
-                             f"controller to add a residual to ({type(env).__name__} has "
-                             "winches)")
+        check_environment(env)
         self.env = env
         self.settings = {"tau": float(settings["tau"]),
                          "ballast_scale": float(settings["ballast_scale"])}

@@ -131,7 +131,7 @@ BEM_GEOMS = ("main_column", "upper_column_1", "upper_column_2", "upper_column_3"
 #: floatenv.hydrodynamics.shipped.PENDING): the semis' frequency grid (SEMI_BEM_OMEGAS), 2 m
 #: panels on the columns (2 594 + 396 lid panels, 10 min on one core), 200 m of water
 BEM_OMEGAS = SEMI_BEM_OMEGAS  # rad/s (floatenv.models.common)
-BEM_RESOLUTION = 2.0  # m
+BEM_RESOLUTION = 1.25  # m
 
 
 def bem_settings():
