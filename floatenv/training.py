@@ -52,12 +52,14 @@ import numpy as np
 
 from floatenv.checks import reject_unknown
 from floatenv.control.prior import (
+    OBSERVATIONS,
     PRIORS,
     PROJECTIONS,
     RESIDUAL_SCALE_RANGE,
     FeedbackPrior,
     check_environment,
     feedback_settings,
+    observation_index,
 )
 from floatenv.envs import check_env_id
 from floatenv.envs.base import EVAL_SEED_BASE
@@ -90,9 +92,11 @@ DEFAULT_HYPERPARAMS: dict[str, Any] = {
     # floatenv's own: "feedback" trains a residual on the tuned trim controller
     # (floatenv.control.prior)
     "prior": "none",
-    # the residual's scale (share of full rate) and projection (floatenv.control.prior)
+    # the residual's scale (share of full rate), projection and observation
+    # (floatenv.control.prior)
     "residual_scale": 1.0,
     "residual_projection": "none",
+    "residual_observation": "full",
     "algorithm": "ppo",
 }
 #: default SAC hyperparameters (stable-baselines3's, except the ones floatenv shares with PPO)
@@ -102,7 +106,7 @@ DEFAULT_SAC_HYPERPARAMS: dict[str, Any] = {
     "gradient_steps": 1, "ent_coef": "auto", "use_sde": False, "sde_sample_freq": -1,
     "normalize": DEFAULT_HYPERPARAMS["normalize"], "policy_kwargs": "dict(net_arch=[256, 256])",
     "enable_switch": False, "prior": "none", "residual_scale": 1.0,
-    "residual_projection": "none", "algorithm": "sac",
+    "residual_projection": "none", "residual_observation": "full", "algorithm": "sac",
 }
 #: the hyperparameters each algorithm takes, besides the shared ones (COMMON_KEYS)
 ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
@@ -113,8 +117,9 @@ ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
             "train_freq", "gradient_steps", "ent_coef", "use_sde", "sde_sample_freq",
             "policy_kwargs"),
 }
-COMMON_KEYS = ("algorithm", "prior", "residual_scale", "residual_projection", "policy",
-               "n_envs", "n_timesteps", "normalize", "enable_switch", "env_kwargs")
+COMMON_KEYS = ("algorithm", "prior", "residual_scale", "residual_projection",
+               "residual_observation", "policy", "n_envs", "n_timesteps", "normalize",
+               "enable_switch", "env_kwargs")
 DEFAULTS = {"ppo": DEFAULT_HYPERPARAMS, "sac": DEFAULT_SAC_HYPERPARAMS}
 #: validation episodes are evaluation_seeds(VALIDATION_SEED, n)
 VALIDATION_SEED = 500_000_000
@@ -166,6 +171,7 @@ HYPERPARAM_RULES: dict[str, tuple[str, float, float]] = {
     "policy_kwargs": ("dict", 0, 0), "env_kwargs": ("dict", 0, 0),
     "algorithm": ("str", 0, 0), "prior": ("str", 0, 0),
     "residual_scale": ("float", *RESIDUAL_SCALE_RANGE), "residual_projection": ("str", 0, 0),
+    "residual_observation": ("str", 0, 0),
     "buffer_size": ("int", 1, 1e9), "learning_starts": ("int", 0, 1e12),
     "tau": ("float", 0.0, 1.0), "train_freq": ("int", 1, 1e9),
     "gradient_steps": ("int", -1, 1e6),
@@ -173,7 +179,8 @@ HYPERPARAM_RULES: dict[str, tuple[str, float, float]] = {
 POLICIES = ("MlpPolicy",)
 #: the values of the string hyperparameters
 CHOICES: dict[str, tuple[str, ...]] = {"policy": POLICIES, "algorithm": tuple(ALGORITHM_KEYS),
-                                       "prior": PRIORS, "residual_projection": PROJECTIONS}
+                                       "prior": PRIORS, "residual_projection": PROJECTIONS,
+                                       "residual_observation": OBSERVATIONS}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "epsilon")
 POLICY_KWARGS = ("net_arch", "log_std_init", "ortho_init", "full_std", "squash_output",
                  "use_expln", "share_features_extractor", "clip_mean")
@@ -231,7 +238,7 @@ def check_hyperparams(params: dict[str, Any], env_id: str, where: str = "config"
     if out.get("prior", "none") != "none" and out.get("enable_switch"):
         raise ValueError(f"{where} prior {out['prior']} and enable_switch: a residual on the "
                          "feedback controller has no enable channel; set enable_switch false")
-    shaped = [k for k in ("residual_scale", "residual_projection")
+    shaped = [k for k in ("residual_scale", "residual_projection", "residual_observation")
               if k in out and out[k] != DEFAULTS[algorithm][k]]
     if shaped and out.get("prior", "none") == "none":
         raise ValueError(f"{where} {', '.join(shaped)}: only a residual policy has a residual "
@@ -484,7 +491,8 @@ def _prior_record(env_id: str, env_kwargs: dict, params: dict) -> dict | None:
         check_environment(env)  # before tuning: the winch environments have no trim controller
         return {"kind": prior, **feedback_settings(env, env_id),
                 "residual_scale": float(params.get("residual_scale", 1.0)),
-                "residual_projection": params.get("residual_projection", "none")}
+                "residual_projection": params.get("residual_projection", "none"),
+                "residual_observation": params.get("residual_observation", "full")}
     finally:
         env.close()
 
@@ -673,13 +681,18 @@ class LoadedPolicy:
             raise ValueError(f"--policy {path} was trained on {trained}, not on {env_id}")
         #: whether the policy's last action channel runs or holds the actuators
         self.enable_switch = bool(getattr(self.model, "floatenv_enable_switch", False))
+        record = getattr(self.model, "floatenv_prior", None)
+        #: the observation entries the policy sees (None: all; floatenv.control.prior)
+        self.obs_index = observation_index(env, (record or {}).get("residual_observation",
+                                                                   "full"))
+        observed = env.observation_space.shape if self.obs_index is None \
+            else (len(self.obs_index),)
         space = self.model.observation_space
         actions = (env.action_space.shape[0] + self.enable_switch,)
-        if space.shape != env.observation_space.shape \
-                or self.model.action_space.shape != actions:
+        if space.shape != observed or self.model.action_space.shape != actions:
             raise ValueError(f"--policy {path}: observation/action shapes {space.shape}/"
                              f"{self.model.action_space.shape} do not match {env_id}'s "
-                             f"{env.observation_space.shape}/{actions}")
+                             f"{observed}/{actions}")
         stats = Path(stats) if stats is not None else path.with_name(VECNORM_FILE)
         self.norm = None
         if stats.exists():
@@ -694,7 +707,6 @@ class LoadedPolicy:
         #: the smallest |action| that ran an actuator in training (0: every command runs it)
         self.min_command = float(trained_kwargs.get("min_command", 0.0))
         #: the controller the policy's actions are residuals on (floatenv.control.prior)
-        record = getattr(self.model, "floatenv_prior", None)
         self.prior = FeedbackPrior(env, record) if record else None
 
     def run_episodes_as_trained(self, env, env_kwargs: dict | None = None) -> None:
@@ -709,7 +721,8 @@ class LoadedPolicy:
     def __call__(self, obs, info=None) -> np.ndarray:
         """The environment's action for ``obs`` (deterministic); with an enable switch,
         ``self.enabled`` says whether it ran the actuators."""
-        x = self.norm.normalize_obs(obs) if self.norm is not None else obs
+        x = obs if self.obs_index is None else obs[self.obs_index]
+        x = self.norm.normalize_obs(x) if self.norm is not None else x
         action, _ = self.model.predict(x, deterministic=True)
         action = np.clip(action, -1.0, 1.0).astype(np.float32)
         if self.prior is not None:

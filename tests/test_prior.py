@@ -159,9 +159,73 @@ def test_scaled_projected_residual_on_the_ring():
     ("  prior: feedback\n  residual_scale: 0\n", r"residual_scale must be in \[0.001, 1\]"),
     ("  prior: feedback\n  residual_projection: ring\n",
      "residual_projection must be one of none, no-circulation"),
+    ("  prior: feedback\n  residual_observation: fast\n",
+     "residual_observation must be one of full, slow"),
+    ("  residual_observation: slow\n", "only a residual policy has a residual"),
 ])
 def test_bad_residual_settings_name_the_key(tmp_path, text, message):
     path = tmp_path / "c.yml"
     path.write_text(f"{ENV}:\n{text}")
     with pytest.raises(ValueError, match=message):
         load_config(path, ENV)
+
+
+@pytest.mark.parametrize("env_id", ["floatenv/SparBallast-v0", "floatenv/SemiTension-v0",
+                                    "floatenv/SemiBallast-v1"])
+def test_observation_groups_tile_the_observation(env_id):
+    """The named parts cover the observation once, in order; the slow residual's index
+    leaves out exactly the motions, velocities and wave probe."""
+    from floatenv.control.prior import observation_index
+
+    env = gym.make(env_id).unwrapped
+    groups = env.observation_groups()
+    bounds = [(g.start, g.stop) for g in groups.values()]
+    assert bounds[0][0] == 0 and bounds[-1][1] == env.observation_space.shape[0]
+    assert all(a[1] == b[0] for a, b in zip(bounds, bounds[1:], strict=False))
+    fast = np.r_[np.arange(groups["motions"].start, groups["velocities"].stop),
+                 np.arange(groups["wave_probe"].start, groups["wave_probe"].stop)]
+    index = observation_index(env, "slow")
+    assert np.array_equal(np.sort(np.r_[fast, index]),
+                          np.arange(env.observation_space.shape[0]))
+    assert observation_index(env, "full") is None
+
+
+def test_slow_residual_trains_sees_the_slow_part_and_evaluates(tmp_path):
+    """residual_observation: slow through train, the SB3 adapter and LoadedPolicy: the
+    policy's observations are the environment's at the slow index, in training (the
+    adapter's) and in evaluation."""
+    from floatenv.control.prior import observation_index
+    from floatenv.envs.vector import PlatformVectorEnv, SB3VecEnv
+
+    slow = {**SETTINGS, "residual_observation": "slow"}
+    venv = SB3VecEnv(PlatformVectorEnv(ENV, 2, 1, "same_step", scenario=FAST), prior=slow)
+    full = SB3VecEnv(PlatformVectorEnv(ENV, 2, 1, "same_step", scenario=FAST), prior=SETTINGS)
+    env = gym.make(ENV, scenario=FAST).unwrapped
+    index = observation_index(env, "slow")
+    for v in (venv, full):
+        v.seed(3)
+    obs, reference = venv.reset(), full.reset()
+    assert venv.observation_space.shape == (len(index),)
+    assert np.array_equal(obs, reference[:, index])
+    obs, reference = venv.step(np.zeros((2, 1)))[0], full.step(np.zeros((2, 1)))[0]
+    assert np.array_equal(obs, reference[:, index])
+    venv.close()
+    full.close()
+
+    config = tmp_path / "ppo.yml"
+    config.write_text(f"{ENV}:\n  prior: feedback\n  residual_observation: slow\n"
+                      "  n_steps: 16\n  batch_size: 16\n  n_epochs: 1\n"
+                      "  policy_kwargs: dict(net_arch=dict(pi=[8], vf=[8]))\n")
+    out = tmp_path / "slow"
+    summary = train(ENV, 32, 2, out, seed=1, config=config, env_kwargs={"scenario": FAST},
+                    progress_bar=False, checkpoint_every=32, validation_episodes=1,
+                    log=lambda m: None)
+    assert summary["prior"]["residual_observation"] == "slow"
+    act = LoadedPolicy(out / "policy.zip", ENV, env)
+    assert act.model.observation_space.shape == (len(index),)
+    obs, _ = env.reset(seed=EVAL_SEED_BASE)
+    raw, _ = act.model.predict(act.norm.normalize_obs(obs[index]), deterministic=True)
+    reference = FeedbackPrior(env, SETTINGS)()
+    assert np.array_equal(act(obs), with_residual(reference, np.clip(raw, -1, 1)))
+    result = evaluate(ENV, out / "policy.zip", 1, 0, env_kwargs={"scenario": FAST})
+    assert np.isfinite(result["cost_mean"])

@@ -25,6 +25,13 @@ searches for what it misses (the lead of the loading changes, the tank limits), 
 rediscovering from noise that water goes to the low column.  The environment, its reward and
 its episodes are unchanged: a residual agent is scored as any other policy.
 
+With ``residual_observation: slow`` the residual sees only the slow part of the observation
+(:data:`SLOW_GROUPS`: the filtered inclination, the sea-state and wind estimates, the tanks,
+and the v1 loading).  The motions, velocities and wave probe change at wave frequency, and a
+trim controller cannot act on anything at that frequency.  SemiBallast-v1's protocol-2 agent
+turned them into pumping: 68 % of its residual's power was at periods below 30 s
+(``agents/SemiBallast-v1/TRAINING.md``, protocol 3).
+
 The prior is deterministic and keeps its own state (the filtered inclination), which it
 re-initialises whenever its environment is at the start of an episode
 (:attr:`PlatformEnv.control_step <floatenv.envs.base.PlatformEnv.control_step>` = 0), so it
@@ -40,8 +47,28 @@ PRIORS = ("none", "feedback")
 #: what the residual may do ("none": all of [−1, 1]ⁿ; "no-circulation": module docstring)
 PROJECTIONS = ("none", "no-circulation")
 
+#: what the residual policy observes ("full": the environment's observation; "slow": below)
+OBSERVATIONS = ("full", "slow")
+#: the parts of the observation (PlatformEnv.observation_groups) a "slow" residual sees: no
+#: motions, velocities or wave probe, whose wave-frequency content a residual on a trim
+#: controller can only turn into pumping at wave frequency
+SLOW_GROUPS = ("filtered_tilt", "estimates", "actuators", "loading")
+
 RESIDUAL_SCALE_RANGE = (1e-3, 1.0)
 """Allowed residual_scale (share of full pump rate), in training configs and stored policies."""
+
+
+def observation_index(env, kind: str) -> np.ndarray | None:
+    """Indices of the observation the residual policy sees (``kind`` in
+    :data:`OBSERVATIONS`); None for the full observation."""
+    if kind not in OBSERVATIONS:
+        raise ValueError(f"residual_observation must be one of {', '.join(OBSERVATIONS)}, got "
+                         f"{kind!r}")
+    if kind == "full":
+        return None
+    groups = env.observation_groups()
+    return np.concatenate([np.arange(groups[g].start, groups[g].stop) for g in SLOW_GROUPS
+                           if g in groups])
 
 
 def feedback_settings(env, env_id: str) -> dict:

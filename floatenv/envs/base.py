@@ -666,6 +666,17 @@ class PlatformEnv(gym.Env):
         future = t + spacing * (np.arange(k) + 1)
         self._probe = self._probe_elevation(np.concatenate([past, future]))
 
+    def observation_groups(self) -> dict[str, slice]:
+        """The observation's parts by name, in order (the module docstring's layout):
+        ``motions``, ``velocities``, ``filtered_tilt``, ``wave_probe``, ``estimates`` (sea
+        state, wind), ``actuators``."""
+        sizes = {"motions": 6, "velocities": 6, "filtered_tilt": 2,
+                 "wave_probe": self.probe_samples * (2 if self.preview else 1), "estimates": 5,
+                 "actuators": self.actuators.n_obs}
+        bounds = np.cumsum([0, *sizes.values()])
+        return {name: slice(int(a), int(b))
+                for name, a, b in zip(sizes, bounds[:-1], bounds[1:], strict=True)}
+
     def _observation(self, motions: np.ndarray | None = None) -> np.ndarray:
         sc = self.scenario
         r = sc.ranges

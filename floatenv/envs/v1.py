@@ -118,7 +118,7 @@ class LoadedPlatformEnv(PlatformEnv):
         super().__init__(*args, **kwargs)
         n = self.observation_space.shape[0] + EXTRA_OBS
         self.observation_space = gym.spaces.Box(-OBS_CLIP, OBS_CLIP, (n,), np.float32)
-        self._estimate_at = 14 + self.probe_samples * (2 if self.preview else 1)
+        self._estimate_at = self.observation_groups()["estimates"].start
         self.step_times = (np.arange(self.n_steps) + 0.5) * self.control_dt
         self.duration = self.n_steps * self.control_dt
 
@@ -234,6 +234,13 @@ class LoadedPlatformEnv(PlatformEnv):
                       hub=origin + float(s.height[k]) * axis)
 
     # ----------------------------------------------------------------------- observation
+    def observation_groups(self) -> dict[str, slice]:
+        """The v0 parts, then ``loading``: wind speed, wave heading (cos, sin) and the turbine's
+        operating state."""
+        groups = super().observation_groups()
+        end = groups["actuators"].stop
+        return {**groups, "loading": slice(end, end + EXTRA_OBS)}
+
     def _observation(self, motions: np.ndarray | None = None) -> np.ndarray:
         obs = super()._observation(motions)
         r = self.scenario.ranges

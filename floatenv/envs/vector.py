@@ -216,16 +216,26 @@ class SB3VecEnv:
                 prior: dict | None = None):
         from stable_baselines3.common.vec_env import VecEnv
 
-        from floatenv.control.prior import FeedbackPrior
+        from floatenv.control.prior import FeedbackPrior, observation_index
 
         priors = [FeedbackPrior(env, prior) for env in venv.envs] if prior else None
+        # the observation entries the policy sees (a residual's "slow" observation)
+        index = observation_index(venv.envs[0], (prior or {}).get("residual_observation",
+                                                                  "full"))
+        space = venv.single_observation_space
+        if index is not None:
+            space = gym.spaces.Box(space.low[index], space.high[index], (len(index),),
+                                   space.dtype)
+
+        def observed(obs):
+            return obs if index is None else obs[..., index]
 
         class _Adapter(VecEnv):
             def __init__(self) -> None:
                 n = int(venv.single_action_space.shape[0]) + (1 if enable_switch else 0)
                 action_space = gym.spaces.Box(-1.0, 1.0, (n,), np.float32) if enable_switch \
                     else venv.single_action_space
-                super().__init__(venv.num_envs, venv.single_observation_space, action_space)
+                super().__init__(venv.num_envs, space, action_space)
                 self.venv = venv
                 self._actions = None
 
@@ -235,7 +245,7 @@ class SB3VecEnv:
                 self.reset_infos = [_split(infos, i) for i in range(self.num_envs)]
                 self._reset_seeds()
                 self._reset_options()
-                return obs
+                return observed(obs)
 
             def step_async(self, actions) -> None:
                 actions = np.asarray(actions, dtype=np.float32)
@@ -255,11 +265,11 @@ class SB3VecEnv:
                 for i in range(self.num_envs):
                     info = _split(infos, i)
                     if dones[i]:
-                        info["terminal_observation"] = info.pop("final_obs")
+                        info["terminal_observation"] = observed(info.pop("final_obs"))
                         info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
                         self.reset_infos[i] = info.pop("final_info", {})
                     out.append(info)
-                return obs, rewards.astype(np.float32), dones, out
+                return observed(obs), rewards.astype(np.float32), dones, out
 
             def close(self) -> None:
                 venv.close()
