@@ -47,6 +47,8 @@ MODELS = [
     ("swath_usv", {"hydrodynamics": "potential"}),  # convolution (the model's choice)
     ("semisub_1500m", {"hydrodynamics": "potential"}),
     ("semisub_1500m", {"hydrodynamics": "potential", "radiation": "convolution"}),
+    ("oc4_semi", {"hydrodynamics": "potential"}),
+    ("oc4_semi", {"hydrodynamics": "potential", "radiation": "convolution"}),
 ]
 
 
@@ -317,16 +319,19 @@ def test_restored_native_run_continues_bit_for_bit(short_memory, method):
                          ids=[model_id(c) for c in MODELS if "convolution" not in c[1].values()
                               and c[0] != "swath_usv"])
 def test_dense_and_structured_state_space_agree(case, monkeypatch):
-    """The Python reference steps its fits densely (Φ x + Γ u, C x: few states); the native
-    term always steps the structured form it exports.  Same numbers to round-off."""
+    """The Python reference steps a fit of few states densely (Φ x + Γ u, C x), one of many
+    (oc4_semi's) in the structured form the native term always steps.  The two forms of the
+    same fit, each forced: the same numbers to round-off."""
     built = built_model(case[0], **case[1])
     sim = Simulation(built)
     try:
-        dense = sim.term("potential").radiation
+        model = sim.term("potential").radiation
     finally:
         sim.close()
+    monkeypatch.setattr(radiation, "_DENSE_MAX_STATES", 10**9)
+    dense = StateSpaceRadiation.from_fit(model.fit, model.dt)
     monkeypatch.setattr(radiation, "_DENSE_MAX_STATES", 0)
-    structured = StateSpaceRadiation.from_fit(dense.fit, dense.dt)
+    structured = StateSpaceRadiation.from_fit(model.fit, model.dt)
     assert dense._dense and not structured._dense
     t = np.arange(400) * dense.dt
     rng = np.random.default_rng(2)

@@ -87,7 +87,7 @@ def test_free_decay_periods(oc4, dof, offset, duration, tol):
 
 
 def test_potential_path_meshes_the_columns_and_keeps_the_slender_members(oc4):
-    """hydrodynamics=potential (not shipped: PENDING): the columns and base columns form the
+    """hydrodynamics=potential: the columns and base columns form the
     BEM mesh, which passes the mesh checks (watertight, volumes, no duplicate or internal
     panel, its hydrostatics against floatenv's); they keep Morison drag only, while the 1.6 m
     pontoons and braces keep Froude–Krylov and Ca = 1."""

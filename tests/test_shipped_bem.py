@@ -92,15 +92,18 @@ def test_heading_grid_resolves_the_energetic_band(database):
     assert resolved is not None and resolved[: int(np.ceil(0.4 * resolved.size))].all(), name
 
 
-@pytest.mark.parametrize("name", sorted(shipped.PENDING))
-def test_potential_flow_without_a_shipped_database_is_refused(name):
-    """A semi-submersible without a database that passes the checks: one line naming the
-    parameter and the allowed value, not a half-hour BEM run that fails a check."""
+def test_potential_flow_without_a_shipped_database_is_refused(monkeypatch, tmp_path):
+    """A model whose database is pending (none passes the checks; none is pending today, so
+    oc4_semi stands in, its file taken away): one line naming the parameter and the allowed
+    value, not a BEM run of an hour that then fails a check."""
     from floatenv.models import build
 
-    with pytest.raises(ValueError, match=rf"parameter hydrodynamics=potential of model {name}"
-                                         r".*allowed: hydrodynamics=strip"):
-        build(name, hydrodynamics="potential")
+    monkeypatch.setitem(shipped.PENDING, "oc4_semi", "its database fails a check")
+    monkeypatch.setattr(shipped, "database_path", lambda name: tmp_path / f"{name}.nc")
+    with pytest.raises(ValueError, match=r"parameter hydrodynamics=potential of model oc4_semi"
+                                         r": no BEM database is shipped \(its database fails a "
+                                         r"check\); allowed: hydrodynamics=strip"):
+        build("oc4_semi", hydrodynamics="potential")
 
 
 def test_missing_shipped_database_is_an_error_in_the_tests(spar_measured):

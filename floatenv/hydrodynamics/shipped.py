@@ -15,15 +15,11 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-MODELS = ("deepcwind_spar", "oc3_hywind", "otec_spar", "semisub_1500m", "spar_heaveplate",
-          "swath_usv")
+MODELS = ("deepcwind_spar", "oc3_hywind", "oc4_semi", "otec_spar", "semisub_1500m",
+          "spar_heaveplate", "swath_usv")
 """Models with a shipped potential-flow database (each checked by tests/test_shipped_bem.py)."""
 
-PENDING = {
-    "oc4_semi": "its databases fail the checks: Haskind in heave (7.1 % at 1.3 rad/s) and "
-                "Ogilvie in yaw (12.7 %) with 2 m panels on the columns; the panel sizes and "
-                "meshes tried are in models/oc4_semi/README.md",
-}
+PENDING: dict[str, str] = {}
 """Models whose potential flow is built (:func:`source`) but not shipped: why."""
 
 

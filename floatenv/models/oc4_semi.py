@@ -36,9 +36,11 @@ their Froude–Krylov force and strip added mass (Ca = 1) beside the BEM (the sp
 makes with ``PropPot``; the OC4 reference WAMIT model meshes them too, which 2 m panels cannot
 resolve: such meshes failed the Haskind check here).  Every member keeps its Morison drag, the
 heave plates their axial drag.  Neglected: the pontoons' and braces' diffraction interaction
-with the columns.  Not shipped yet: the database fails the Haskind check in heave and the
-Ogilvie check in yaw (:data:`floatenv.hydrodynamics.shipped.PENDING`), so ``potential`` is
-refused with that reason.
+with the columns.  The shipped database (1.25 m panels on the columns: 6318 + 1060 lid
+panels, 66 min on one core) passes the mesh and physics checks: Haskind within
+4.5 % of the peak damping (2 m panels: 7.1 %), A(ω) → A∞ within 2.0 % of the spread
+(yaw in the bracket form: its damping is still half its peak at 1.6 rad/s and decays slower
+than ω^-1.5, so the grid does not determine its tail; :mod:`floatenv.hydrodynamics.bem_checks`).
 """
 
 from __future__ import annotations
@@ -127,9 +129,9 @@ PARAMS = (
 BEM_GEOMS = ("main_column", "upper_column_1", "upper_column_2", "upper_column_3",
              "base_column_1", "base_column_2", "base_column_3")
 
-#: BEM settings of the database (models/oc4_semi/bem/; none passes the checks yet:
-#: floatenv.hydrodynamics.shipped.PENDING): the semis' frequency grid (SEMI_BEM_OMEGAS), 2 m
-#: panels on the columns (2 594 + 396 lid panels, 10 min on one core), 200 m of water
+#: BEM settings of the shipped database (models/oc4_semi/bem/): the semis' frequency grid
+#: (SEMI_BEM_OMEGAS), 1.25 m panels on the columns (6318 + 1060 lid panels, 66 min on
+#: one core; 2 m panels fail the Haskind check, models/oc4_semi/README.md), 200 m of water
 BEM_OMEGAS = SEMI_BEM_OMEGAS  # rad/s (floatenv.models.common)
 BEM_RESOLUTION = 1.25  # m
 
