@@ -196,26 +196,37 @@ def test_haskind_stops_where_the_headings_no_longer_resolve_the_excitation():
         report["headings_unresolved_from_rad_s"]
 
 
-def test_added_mass_limit_bracket_form_when_the_damping_has_not_decayed():
-    """B still oscillating at the last frequency (a twin hull's interaction resonances): the
-    Ogilvie transform is not determined by the grid, so the check asks only that A∞ lies
-    within the range of the upper half's A(ω); a doubled A∞ falls outside and fails."""
+def _heave_radiation(b33, a_inf: float = 5e3):
+    """The synthetic database with heave damping ``b33(ω)``, A33(ω) = A∞ (1 + 0.2 sin 6ω)
+    oscillating about ``a_inf``, and that A∞."""
     ds = _synthetic()
     w = ds.omega.values
     a = ds.added_mass.values.copy()
     b = ds.radiation_damping.values.copy()
-    a[:, 2, 2] = 5e3 * (1 + 0.2 * np.sin(6 * w))
-    b[:, 2, 2] = 1e3 * (1.5 + np.sin(12 * w))
+    a[:, 2, 2] = a_inf * (1 + 0.2 * np.sin(6 * w))
+    b[:, 2, 2] = b33(w)
     ds["added_mass"] = (ds.added_mass.dims, a)
     ds["radiation_damping"] = (ds.radiation_damping.dims, b)
     ainf = np.zeros((6, 6))
-    ainf[2, 2] = 5e3
+    ainf[2, 2] = a_inf
     ds["added_mass_inf"] = (("influenced_dof", "radiating_dof"), ainf)
-    report = bem_checks.database_report(ds)["added_mass_limit"]
-    assert report["ok"] and report["form"]["heave"] == "bracket"
-    ds["added_mass_inf"] = (("influenced_dof", "radiating_dof"), 2 * ainf)
+    return ds
+
+
+def _doubled_a_inf_fails(ds) -> None:
+    ds["added_mass_inf"] = ds.added_mass_inf * 2
     with pytest.raises(bem_checks.DatabaseCheckError, match="'added_mass_limit' failed: heave"):
         bem_checks.check_database(ds, "demo", ("added_mass_limit",))
+
+
+def test_added_mass_limit_bracket_form_when_the_damping_has_not_decayed():
+    """B still oscillating at the last frequency (a twin hull's interaction resonances): the
+    Ogilvie transform is not determined by the grid, so the check asks only that A∞ lies
+    within the range of the upper half's A(ω); a doubled A∞ falls outside and fails."""
+    ds = _heave_radiation(lambda w: 1e3 * (1.5 + np.sin(12 * w)))
+    report = bem_checks.database_report(ds)["added_mass_limit"]
+    assert report["ok"] and report["form"]["heave"] == "bracket"
+    _doubled_a_inf_fails(ds)
 
 
 def test_added_mass_limit_bracket_form_when_the_tail_form_matters():
@@ -223,21 +234,10 @@ def test_added_mass_limit_bracket_form_when_the_tail_form_matters():
     the exponential tail and the power-law tail (none: slower than ω^-1.5) rebuild A(ω)
     differently, so the grid does not determine the transform and the check takes the
     bracket form; a doubled A∞ still fails it."""
-    ds = _synthetic()
-    w = ds.omega.values
-    a = ds.added_mass.values.copy()
-    b = ds.radiation_damping.values.copy()
-    a[:, 2, 2] = 5e3 * (1 + 0.2 * np.sin(6 * w))
-    b[:, 2, 2] = 1e3 * w / (1 + w**2) ** 0.7
-    assert np.all(np.diff(b[-5:, 2, 2]) < 0) and b[-1, 2, 2] > 0.5 * b[:, 2, 2].max()
-    ds["added_mass"] = (ds.added_mass.dims, a)
-    ds["radiation_damping"] = (ds.radiation_damping.dims, b)
-    ainf = np.zeros((6, 6))
-    ainf[2, 2] = 5e3
-    ds["added_mass_inf"] = (("influenced_dof", "radiating_dof"), ainf)
+    ds = _heave_radiation(lambda w: 1e3 * w / (1 + w**2) ** 0.7)
+    b = ds.radiation_damping.values[:, 2, 2]
+    assert np.all(np.diff(b[-5:]) < 0) and b[-1] > 0.5 * b.max()
     report = bem_checks.database_report(ds)["added_mass_limit"]
     assert report["tail_form_sensitivity"]["heave"] > bem_checks.ADDED_MASS_TOLERANCE
     assert report["ok"] and report["form"]["heave"] == "bracket"
-    ds["added_mass_inf"] = (("influenced_dof", "radiating_dof"), 2 * ainf)
-    with pytest.raises(bem_checks.DatabaseCheckError, match="'added_mass_limit' failed: heave"):
-        bem_checks.check_database(ds, "demo", ("added_mass_limit",))
+    _doubled_a_inf_fails(ds)
