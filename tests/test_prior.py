@@ -85,17 +85,37 @@ def test_sac_entry_starts_from_sac_defaults(tmp_path):
     assert "n_epochs" not in params and load_config(None, ENV)["algorithm"] == "ppo"
 
 
+def _train_residual(tmp_path, name: str, entry: str, steps: int) -> tuple[dict, object]:
+    """``train`` of a tiny config ``entry`` (YAML lines under ENV) into tmp_path/name, one
+    checkpoint every 32 steps and one validation episode: (summary, output directory)."""
+    config = tmp_path / f"{name}.yml"
+    config.write_text(f"{ENV}:\n{entry}")
+    out = tmp_path / name
+    summary = train(ENV, steps, 2, out, seed=1, config=config, env_kwargs={"scenario": FAST},
+                    progress_bar=False, checkpoint_every=32, validation_episodes=1,
+                    log=lambda m: None)
+    return summary, out
+
+
+def _acts_as_a_residual(act, env, index=None) -> None:
+    """The loaded policy's command is the feedback prior's plus its clipped raw action (on
+    the observation at ``index``, default all), and it evaluates to a finite cost."""
+    obs, _ = env.reset(seed=EVAL_SEED_BASE)
+    seen = obs if index is None else obs[index]
+    raw, _ = act.model.predict(act.norm.normalize_obs(seen), deterministic=True)
+    reference = FeedbackPrior(env, SETTINGS)()
+    assert np.array_equal(act(obs), with_residual(reference, np.clip(raw, -1, 1)))
+    result = evaluate(ENV, act.path, 1, 0, env_kwargs={"scenario": FAST})
+    assert np.isfinite(result["cost_mean"])
+
+
 def test_sac_residual_trains_loads_and_evaluates(tmp_path):
     from stable_baselines3 import SAC
 
-    config = tmp_path / "sac.yml"
-    config.write_text(f"{ENV}:\n  algorithm: sac\n  prior: feedback\n  learning_starts: 16\n"
-                      "  batch_size: 16\n  buffer_size: 1000\n  ent_coef: auto_0.1\n"
-                      "  policy_kwargs: dict(net_arch=[16, 16])\n")
-    out = tmp_path / "sac"
-    summary = train(ENV, 64, 2, out, seed=1, config=config, env_kwargs={"scenario": FAST},
-                    progress_bar=False, checkpoint_every=32, validation_episodes=1,
-                    log=lambda m: None)
+    summary, out = _train_residual(
+        tmp_path, "sac", "  algorithm: sac\n  prior: feedback\n  learning_starts: 16\n"
+        "  batch_size: 16\n  buffer_size: 1000\n  ent_coef: auto_0.1\n"
+        "  policy_kwargs: dict(net_arch=[16, 16])\n", 64)
     assert summary["algorithm"] == "sac" and summary["prior"]["kind"] == "feedback"
     assert sorted(p.name for p in (out / "checkpoints").glob("*.zip")) == [
         "sac_32_steps.zip", "sac_64_steps.zip"]
@@ -104,12 +124,7 @@ def test_sac_residual_trains_loads_and_evaluates(tmp_path):
     env = gym.make(ENV, scenario=FAST).unwrapped
     act = LoadedPolicy(out / "policy.zip", ENV, env)
     assert isinstance(act.model, SAC) and act.prior is not None
-    obs, _ = env.reset(seed=EVAL_SEED_BASE)
-    raw, _ = act.model.predict(act.norm.normalize_obs(obs), deterministic=True)
-    reference = FeedbackPrior(env, SETTINGS)()
-    assert np.array_equal(act(obs), with_residual(reference, np.clip(raw, -1, 1)))
-    result = evaluate(ENV, out / "policy.zip", 1, 0, env_kwargs={"scenario": FAST})
-    assert np.isfinite(result["cost_mean"])
+    _acts_as_a_residual(act, env)
 
 
 def test_an_override_cannot_switch_the_algorithm(tmp_path):
@@ -212,20 +227,11 @@ def test_slow_residual_trains_sees_the_slow_part_and_evaluates(tmp_path):
     venv.close()
     full.close()
 
-    config = tmp_path / "ppo.yml"
-    config.write_text(f"{ENV}:\n  prior: feedback\n  residual_observation: slow\n"
-                      "  n_steps: 16\n  batch_size: 16\n  n_epochs: 1\n"
-                      "  policy_kwargs: dict(net_arch=dict(pi=[8], vf=[8]))\n")
-    out = tmp_path / "slow"
-    summary = train(ENV, 32, 2, out, seed=1, config=config, env_kwargs={"scenario": FAST},
-                    progress_bar=False, checkpoint_every=32, validation_episodes=1,
-                    log=lambda m: None)
+    summary, out = _train_residual(
+        tmp_path, "slow", "  prior: feedback\n  residual_observation: slow\n  n_steps: 16\n"
+        "  batch_size: 16\n  n_epochs: 1\n"
+        "  policy_kwargs: dict(net_arch=dict(pi=[8], vf=[8]))\n", 32)
     assert summary["prior"]["residual_observation"] == "slow"
     act = LoadedPolicy(out / "policy.zip", ENV, env)
     assert act.model.observation_space.shape == (len(index),)
-    obs, _ = env.reset(seed=EVAL_SEED_BASE)
-    raw, _ = act.model.predict(act.norm.normalize_obs(obs[index]), deterministic=True)
-    reference = FeedbackPrior(env, SETTINGS)()
-    assert np.array_equal(act(obs), with_residual(reference, np.clip(raw, -1, 1)))
-    result = evaluate(ENV, out / "policy.zip", 1, 0, env_kwargs={"scenario": FAST})
-    assert np.isfinite(result["cost_mean"])
+    _acts_as_a_residual(act, env, index)
