@@ -55,6 +55,7 @@ from floatenv.control.prior import (
     OBSERVATIONS,
     PRIORS,
     PROJECTIONS,
+    RESIDUAL_PENALTY_RANGE,
     RESIDUAL_SCALE_RANGE,
     FeedbackPrior,
     check_environment,
@@ -97,6 +98,9 @@ DEFAULT_HYPERPARAMS: dict[str, Any] = {
     "residual_scale": 1.0,
     "residual_projection": "none",
     "residual_observation": "full",
+    # training only: the reward loses residual_penalty × mean((a − a_fb)²), the squared
+    # deviation of the command from the feedback's (floatenv.control.prior)
+    "residual_penalty": 0.0,
     "algorithm": "ppo",
 }
 #: default SAC hyperparameters (stable-baselines3's, except the ones floatenv shares with PPO)
@@ -106,7 +110,8 @@ DEFAULT_SAC_HYPERPARAMS: dict[str, Any] = {
     "gradient_steps": 1, "ent_coef": "auto", "use_sde": False, "sde_sample_freq": -1,
     "normalize": DEFAULT_HYPERPARAMS["normalize"], "policy_kwargs": "dict(net_arch=[256, 256])",
     "enable_switch": False, "prior": "none", "residual_scale": 1.0,
-    "residual_projection": "none", "residual_observation": "full", "algorithm": "sac",
+    "residual_projection": "none", "residual_observation": "full", "residual_penalty": 0.0,
+    "algorithm": "sac",
 }
 #: the hyperparameters each algorithm takes, besides the shared ones (COMMON_KEYS)
 ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
@@ -118,7 +123,7 @@ ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
             "policy_kwargs"),
 }
 COMMON_KEYS = ("algorithm", "prior", "residual_scale", "residual_projection",
-               "residual_observation", "policy", "n_envs", "n_timesteps", "normalize",
+               "residual_observation", "residual_penalty", "policy", "n_envs", "n_timesteps", "normalize",
                "enable_switch", "env_kwargs")
 DEFAULTS = {"ppo": DEFAULT_HYPERPARAMS, "sac": DEFAULT_SAC_HYPERPARAMS}
 #: validation episodes are evaluation_seeds(VALIDATION_SEED, n)
@@ -171,7 +176,7 @@ HYPERPARAM_RULES: dict[str, tuple[str, float, float]] = {
     "policy_kwargs": ("dict", 0, 0), "env_kwargs": ("dict", 0, 0),
     "algorithm": ("str", 0, 0), "prior": ("str", 0, 0),
     "residual_scale": ("float", *RESIDUAL_SCALE_RANGE), "residual_projection": ("str", 0, 0),
-    "residual_observation": ("str", 0, 0),
+    "residual_observation": ("str", 0, 0), "residual_penalty": ("float", *RESIDUAL_PENALTY_RANGE),
     "buffer_size": ("int", 1, 1e9), "learning_starts": ("int", 0, 1e12),
     "tau": ("float", 0.0, 1.0), "train_freq": ("int", 1, 1e9),
     "gradient_steps": ("int", -1, 1e6),
@@ -238,7 +243,8 @@ def check_hyperparams(params: dict[str, Any], env_id: str, where: str = "config"
     if out.get("prior", "none") != "none" and out.get("enable_switch"):
         raise ValueError(f"{where} prior {out['prior']} and enable_switch: a residual on the "
                          "feedback controller has no enable channel; set enable_switch false")
-    shaped = [k for k in ("residual_scale", "residual_projection", "residual_observation")
+    shaped = [k for k in ("residual_scale", "residual_projection", "residual_observation",
+                          "residual_penalty")
               if k in out and out[k] != DEFAULTS[algorithm][k]]
     if shaped and out.get("prior", "none") == "none":
         raise ValueError(f"{where} {', '.join(shaped)}: only a residual policy has a residual "
@@ -492,7 +498,8 @@ def _prior_record(env_id: str, env_kwargs: dict, params: dict) -> dict | None:
         return {"kind": prior, **feedback_settings(env, env_id),
                 "residual_scale": float(params.get("residual_scale", 1.0)),
                 "residual_projection": params.get("residual_projection", "none"),
-                "residual_observation": params.get("residual_observation", "full")}
+                "residual_observation": params.get("residual_observation", "full"),
+                "residual_penalty": float(params.get("residual_penalty", 0.0))}
     finally:
         env.close()
 

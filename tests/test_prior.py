@@ -177,6 +177,8 @@ def test_scaled_projected_residual_on_the_ring():
     ("  prior: feedback\n  residual_observation: fast\n",
      "residual_observation must be one of full, slow"),
     ("  residual_observation: slow\n", "only a residual policy has a residual"),
+    ("  residual_penalty: 0.1\n", "only a residual policy has a residual"),
+    ("  prior: feedback\n  residual_penalty: -0.1\n", r"residual_penalty must be in \[0, 10\]"),
 ])
 def test_bad_residual_settings_name_the_key(tmp_path, text, message):
     path = tmp_path / "c.yml"
@@ -235,3 +237,36 @@ def test_slow_residual_trains_sees_the_slow_part_and_evaluates(tmp_path):
     act = LoadedPolicy(out / "policy.zip", ENV, env)
     assert act.model.observation_space.shape == (len(index),)
     _acts_as_a_residual(act, env, index)
+
+
+def test_residual_penalty_is_the_squared_deviation_from_feedback():
+    """residual_penalty c: the prior's penalty is c·mean((a − a_fb)²) of the command actually
+    applied, and the SB3 adapter's reward is the environment's minus it (a zero residual is not
+    penalised); the command itself, what evaluation uses, does not depend on c."""
+    import copy
+
+    from floatenv.envs.vector import PlatformVectorEnv, SB3VecEnv
+
+    env = gym.make(ENV, scenario=FAST).unwrapped
+    env.reset(seed=3)
+    prior = FeedbackPrior(env, {**SETTINGS, "residual_penalty": 0.5})
+    feedback = copy.deepcopy(prior)()
+    command = prior.command(np.array([0.3]))
+    assert command == FeedbackPrior(env, SETTINGS).command(np.array([0.3]))
+    assert prior.last_penalty == pytest.approx(0.5 * float((command - feedback)[0]) ** 2)
+    assert prior.last_penalty > 0.0
+    with pytest.raises(ValueError, match=r"residual_penalty must be in \[0, 10\], got -1"):
+        FeedbackPrior(env, {**SETTINGS, "residual_penalty": -1.0})
+
+    venvs = [SB3VecEnv(PlatformVectorEnv(ENV, 2, 1, "same_step", scenario=FAST),
+                       prior={**SETTINGS, "residual_penalty": c}) for c in (0.0, 0.5, 1.0)]
+    for v in venvs:
+        v.seed(5)
+        v.reset()
+    residual = np.array([[0.0], [0.3]])
+    for _ in range(3):
+        plain, half, full = (v.step(residual)[1] for v in venvs)
+        assert half[0] == plain[0] and full[0] == plain[0]
+        assert 0.0 < plain[1] - half[1] == pytest.approx((plain[1] - full[1]) / 2, rel=1e-4)
+    for v in venvs:
+        v.close()

@@ -32,6 +32,15 @@ trim controller cannot act on anything at that frequency.  SemiBallast-v1's prot
 turned them into pumping: 68 % of its residual's power was at periods below 30 s
 (``agents/SemiBallast-v1/TRAINING.md``, protocol 3).
 
+With ``residual_penalty: c`` (training only) the reward of every step loses
+c·mean((a − clip(a_fb))²), the mean square of the command's deviation from the feedback's (a
+share of full rate).  The cost's own opposition to a harmful residual reaches PPO only through
+returns whose spread across sea states and loading is many times the ≈ 2 % a causal residual
+can gain (``scripts/semi_v1_preview.py``); the penalty is a low-variance pull towards the
+feedback command that a residual must out-earn (a weight-decay on the action, as in residual
+policy learning's "stay near the base controller").  Validation and evaluation score the
+environment's cost, without it.
+
 The prior is deterministic and keeps its own state (the filtered inclination), which it
 re-initialises whenever its environment is at the start of an episode
 (:attr:`PlatformEnv.control_step <floatenv.envs.base.PlatformEnv.control_step>` = 0), so it
@@ -56,6 +65,8 @@ SLOW_GROUPS = ("filtered_tilt", "estimates", "actuators", "loading")
 
 RESIDUAL_SCALE_RANGE = (1e-3, 1.0)
 """Allowed residual_scale (share of full pump rate), in training configs and stored policies."""
+RESIDUAL_PENALTY_RANGE = (0.0, 10.0)
+"""Allowed residual_penalty (reward per unit mean-square deviation from feedback)."""
 
 
 def observation_index(env, kind: str) -> np.ndarray | None:
@@ -107,11 +118,18 @@ class FeedbackPrior:
         self.controller = Feedback(env, **self.settings)
         self.scale = float(settings.get("residual_scale", 1.0))
         self.projection = settings.get("residual_projection", "none")
+        self.penalty = float(settings.get("residual_penalty", 0.0))
         low, high = RESIDUAL_SCALE_RANGE
         if self.projection not in PROJECTIONS or not low <= self.scale <= high:
             raise ValueError(f"prior feedback: residual_projection must be one of "
                              f"{', '.join(PROJECTIONS)} and residual_scale in [{low:g}, "
                              f"{high:g}], got {self.projection!r} and {self.scale!r}")
+        low, high = RESIDUAL_PENALTY_RANGE
+        if not low <= self.penalty <= high:
+            raise ValueError(f"prior feedback: residual_penalty must be in [{low:g}, {high:g}], "
+                             f"got {self.penalty!r}")
+        #: the training penalty of the last command (module docstring; 0 without one)
+        self.last_penalty = 0.0
         act = env.actuators
         #: the residual's map, None when it is the identity (the pre-shaping path, unchanged)
         self.map = None if self.projection == "none" and self.scale == 1.0 else self.scale * (
@@ -129,7 +147,13 @@ class FeedbackPrior:
         (advances the controller: call once per step)."""
         if self.map is not None:
             residual = self.map @ np.asarray(residual, np.float64).reshape(-1)
-        return with_residual(self(), residual)
+        feedback = self()
+        command = with_residual(feedback, residual)
+        if self.penalty:
+            deviation = command - np.clip(np.asarray(feedback, np.float32), -1.0, 1.0)
+            self.last_penalty = self.penalty * float(np.mean(np.square(deviation,
+                                                                       dtype=np.float64)))
+        return command
 
 
 def circulation_free(incidence: np.ndarray, max_rate: np.ndarray) -> np.ndarray:

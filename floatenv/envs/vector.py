@@ -260,6 +260,8 @@ class SB3VecEnv:
 
             def step_wait(self):
                 obs, rewards, terminated, truncated, infos = venv.step(self._actions)
+                if priors is not None and priors[0].penalty:  # training only (prior.py)
+                    rewards = rewards - np.array([p.last_penalty for p in priors])
                 dones = terminated | truncated
                 out = []
                 for i in range(self.num_envs):
