@@ -776,7 +776,8 @@ def cmd_train(args: argparse.Namespace) -> int:
                         progress_bar=not (args.no_progress or args.quiet),
                         checkpoint_every=args.checkpoint_every,
                         validation_episodes=args.validation_episodes,
-                        log=lambda m: print(m, file=sys.stderr), threads=args.threads)
+                        log=lambda m: print(m, file=sys.stderr), threads=args.threads,
+                        workers=args.workers)
     if args.json:
         _emit_json(summary)
         return 0
@@ -837,9 +838,10 @@ def cmd_bench_env(args: argparse.Namespace) -> int:
                         "s", low_open=True)
     _int_in("--n-envs", args.n_envs, 1, 64)
     _int_in("--threads", args.threads, 1, 64)
+    _int_in("--workers", args.workers, 1, args.n_envs)
     with _stdout_to_stderr(args.json):
         result = bench_env(args.env_id, seconds=seconds, env_kwargs=_env_kwargs(args),
-                           num_envs=args.n_envs, threads=args.threads)
+                           num_envs=args.n_envs, threads=args.threads, workers=args.workers)
     if args.json:
         _emit_json(result)
         return 0
@@ -847,8 +849,8 @@ def cmd_bench_env(args: argparse.Namespace) -> int:
           f"= {result['substeps']} physics steps of {result['physics_dt_s']:g} s, "
           f"{result['backend']} backend)")
     if result["num_envs"] > 1 or result["threads"] > 1:
-        print(f"  vector env of {result['num_envs']} on {result['threads']} threads, "
-              "steps of all sub-environments")
+        print(f"  vector env of {result['num_envs']} on {result['threads']} threads "
+              f"({result['workers']} process(es)), steps of all sub-environments")
     print(f"  environment  {result['env_steps_per_s']:10.1f} steps/s "
           f"({result['simulated_seconds_per_s']:.0f}x real time)")
     print(f"  Hopper-v5    {result['reference_steps_per_s']:10.1f} steps/s")
@@ -1206,6 +1208,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "(default 2)")
     p.add_argument("--threads", type=int, default=None, metavar="T",
                    help="threads stepping their physics (default min(n-envs, 2))")
+    p.add_argument("--workers", type=int, default=1, metavar="W",
+                   help="processes the environment copies are split over, each with its "
+                        "share of the threads (default 1; the results do not depend on it)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     p.add_argument("--seed", type=int, default=0, metavar="S",
                    help="training seed (default 0; < 999999000, below the evaluation seeds)")
@@ -1261,6 +1266,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="time the vector env of N sub-environments (default 1: one env)")
     p.add_argument("--threads", type=int, default=None, metavar="K",
                    help="mujoco.batch threads of the vector env (default: all cores)")
+    p.add_argument("--workers", type=int, default=1, metavar="W",
+                   help="processes the vector env's rows are split over (default 1)")
     _add_json(p)
     p.set_defaults(func=cmd_bench_env)
 

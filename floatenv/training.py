@@ -123,8 +123,8 @@ ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
             "policy_kwargs"),
 }
 COMMON_KEYS = ("algorithm", "prior", "residual_scale", "residual_projection",
-               "residual_observation", "residual_penalty", "policy", "n_envs", "n_timesteps", "normalize",
-               "enable_switch", "env_kwargs")
+               "residual_observation", "residual_penalty", "policy", "n_envs", "n_timesteps",
+               "normalize", "enable_switch", "env_kwargs")
 DEFAULTS = {"ppo": DEFAULT_HYPERPARAMS, "sac": DEFAULT_SAC_HYPERPARAMS}
 #: validation episodes are evaluation_seeds(VALIDATION_SEED, n)
 VALIDATION_SEED = 500_000_000
@@ -327,16 +327,18 @@ def _plain(value: Any) -> Any:
 
 def make_vec_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict | None = None,
                  enable_switch: bool = False, threads: int | None = None,
-                 prior: dict | None = None):
+                 prior: dict | None = None, workers: int = 1):
     """``n_envs`` seeded copies stepped together on MuJoCo's thread pool
-    (:class:`floatenv.envs.vector.PlatformVectorEnv`, ``threads`` threads) behind the
+    (:class:`floatenv.envs.vector.PlatformVectorEnv`, ``threads`` threads; ``workers`` > 1:
+    split over that many processes, :mod:`floatenv.envs.shards`, the same results) behind the
     stable-baselines3 VecEnv interface; ``enable_switch``: with the enable channel of
     :mod:`floatenv.envs.switch`; ``prior``: the actions are residuals on the feedback
     controller of these settings (:mod:`floatenv.control.prior`)."""
-    from floatenv.envs.vector import PlatformVectorEnv, SB3VecEnv
+    from floatenv.envs.vector import SB3VecEnv, vector_env
 
     threads = min(n_envs, 2) if threads is None else threads
-    vector = PlatformVectorEnv(env_id, n_envs, threads, "same_step", **dict(env_kwargs or {}))
+    vector = vector_env(env_id, n_envs, threads, "same_step", workers,
+                        **dict(env_kwargs or {}))
     venv = SB3VecEnv(vector, enable_switch, prior)
     venv.seed(seed)
     return venv
@@ -376,7 +378,7 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
           config: str | Path | None = None, resume: bool = False, env_kwargs: dict | None = None,
           progress_bar: bool = True, checkpoint_every: int = 10_000,
           overrides: dict | None = None, validation_episodes: int = 10, log=print,
-          threads: int | None = None) -> dict:
+          threads: int | None = None, workers: int = 1) -> dict:
     """Train PPO or SAC; returns a summary (paths, timesteps, seconds). See the module
     docstring."""
     import yaml
@@ -393,6 +395,10 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
     if threads is not None and not (isinstance(threads, (int, np.integer))
                                     and 1 <= threads <= 64):
         raise ValueError(f"--threads must be an integer in [1, 64], got {threads!r}")
+    if isinstance(workers, bool) or not (isinstance(workers, (int, np.integer))
+                                         and 1 <= workers <= n_envs):
+        raise ValueError(f"--workers must be an integer in [1, {n_envs}] (at most one process "
+                         f"per environment copy), got {workers!r}")
     # everything the user gave is checked before anything is written
     params = load_config(config, env_id)
     if overrides:
@@ -421,8 +427,8 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
 
     switch = bool(params["enable_switch"])
     prior = _prior_record(env_id, kwargs, params)
-    venv = VecMonitor(make_vec_env(env_id, n_envs, seed, kwargs, switch, threads, prior),
-                      filename=str(out / "monitor.csv"))
+    venv = VecMonitor(make_vec_env(env_id, n_envs, seed, kwargs, switch, threads, prior,
+                                   workers), filename=str(out / "monitor.csv"))
     norm = dict(_literal(params["normalize"]))
     start = time.time()
     done = 0
@@ -465,7 +471,8 @@ def train(env_id: str, timesteps: int, n_envs: int, out: str | Path, seed: int =
                "vecnormalize": str(out / VECNORM_FILE), "config": str(out / CONFIG_FILE),
                "timesteps": int(model.num_timesteps), "n_envs": n_envs, "seed": seed,
                "seconds": seconds, "env_steps_per_s": int(model.num_timesteps - done) / seconds,
-               "threads": threads, "training_curve": str(curve) if curve else None,
+               "threads": threads, "workers": workers,
+               "training_curve": str(curve) if curve else None,
                "tensorboard": tb, "algorithm": algorithm, "prior": prior}
     # the file names its files relative to its own directory, so a run moved (or shipped in
     # agents/) still points at them; the returned summary keeps the full paths

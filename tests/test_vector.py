@@ -174,3 +174,96 @@ def test_rotation_vectors_per_row_reference():
         np.testing.assert_allclose(rows[k], rotation_vector(q[k], ref[k]), atol=1e-12)
     np.testing.assert_array_equal(rotation_vectors(q, ref[0]),
                                   rotation_vectors(q, np.tile(ref[0], (50, 1))))
+
+
+def _assert_infos_equal(a: dict, b: dict) -> None:
+    assert set(a) == set(b)
+    for key, value in a.items():
+        if isinstance(value, dict):
+            _assert_infos_equal(value, b[key])
+        elif value.dtype == object:
+            assert len(value) == len(b[key])
+            for x, y in zip(value, b[key], strict=True):
+                if isinstance(x, np.ndarray):
+                    np.testing.assert_array_equal(x, y)
+                else:
+                    assert x == y
+        else:
+            assert value.dtype == b[key].dtype
+            np.testing.assert_array_equal(value, b[key])
+
+
+@pytest.mark.parametrize("mode", ["next_step", "same_step"])
+def test_shards_equal_one_vector_env(mode):
+    """Five rows as shards of 3 and 2 in two processes: the same observations, rewards, ends
+    and infos as one vector env of five, bit for bit, through episode ends; the attribute and
+    method calls reach the right rows; a bad action batch is refused before any shard moves."""
+    from floatenv.envs.shards import ShardedVectorEnv
+
+    n = 5
+    one = PlatformVectorEnv(ENV, n, threads=1, autoreset_mode=mode, **KWARGS)
+    sharded = gym.make_vec(ENV, num_envs=n, threads=2, autoreset_mode=mode, workers=2,
+                           **KWARGS)
+    try:
+        assert isinstance(sharded.unwrapped, ShardedVectorEnv) and sharded.unwrapped.sizes \
+            == [3, 2]
+        (o1, i1), (o2, i2) = one.reset(seed=21), sharded.reset(seed=21)
+        np.testing.assert_array_equal(o1, o2)
+        _assert_infos_equal(i1, i2)
+        rng = np.random.default_rng(2)
+        for _ in range(7):
+            actions = rng.uniform(-1, 1, (n, 1)).astype(np.float32)
+            for a, b in zip(one.step(actions), sharded.step(actions), strict=True):
+                if isinstance(a, dict):
+                    _assert_infos_equal(a, b)
+                else:
+                    np.testing.assert_array_equal(a, b)
+        venv = sharded.unwrapped
+        venv.set_attr_at("min_command", 0.2, [1, 4])
+        assert venv.get_attr_at("min_command", [4, 0, 1]) == [0.2, 0.0, 0.2]
+        assert venv.call_at("set_min_command", [3], 0.1) == [None]
+        assert venv.get_attr("min_command") == (0.0, 0.2, 0.0, 0.1, 0.2)
+        t = venv.get_attr("control_step")
+        bad = np.zeros((n, 1), np.float32)
+        bad[4] = np.nan
+        with pytest.raises(ValueError, match="finite"):
+            sharded.step(bad)
+        assert venv.get_attr("control_step") == t  # no shard moved
+        with pytest.raises(ValueError, match=r"\(5, 1\)"):
+            sharded.step(np.zeros((4, 1), np.float32))
+    finally:
+        one.close()
+        sharded.close()
+
+
+@pytest.mark.parametrize("workers", [0, 4, 1.5])
+def test_bad_worker_counts_are_named(workers):
+    from floatenv.envs.shards import ShardedVectorEnv
+
+    with pytest.raises(ValueError, match=r"workers must be an integer in \[1, 3\]"):
+        ShardedVectorEnv(ENV, 3, workers=workers, **KWARGS)
+
+
+def test_sb3_adapter_over_shards_with_a_prior():
+    """The training path: the SB3 adapter over two shards, the actions residuals on the
+    feedback prior with a penalty, gives the rewards of the adapter over one vector env."""
+    from floatenv.envs.shards import ShardedVectorEnv
+
+    prior = {"kind": "feedback", "tau": 20.0, "ballast_scale": 0.25, "residual_penalty": 0.5}
+    venvs = [SB3VecEnv(PlatformVectorEnv(ENV, 3, 1, "same_step", **KWARGS), prior=prior),
+             SB3VecEnv(ShardedVectorEnv(ENV, 3, 2, "same_step", 2, **KWARGS), prior=prior)]
+    try:
+        for v in venvs:
+            v.seed(9)
+        np.testing.assert_array_equal(venvs[0].reset(), venvs[1].reset())
+        residual = np.array([[0.0], [0.4], [-0.3]], np.float32)
+        for _ in range(6):
+            (o1, r1, d1, i1), (o2, r2, d2, i2) = (v.step(residual) for v in venvs)
+            np.testing.assert_array_equal(o1, o2)
+            np.testing.assert_array_equal(r1, r2)
+            np.testing.assert_array_equal(d1, d2)
+        assert venvs[1].env_method("set_min_command", 0.1, indices=[2]) == [None]
+        assert venvs[1].get_attr("min_command") == [0.0, 0.0, 0.1]
+    finally:
+        for v in venvs:
+            v.close()

@@ -38,21 +38,22 @@ def _vector_rate(venv, seconds: float, rng: np.random.Generator, state: dict) ->
 
 def bench_env(env_id: str, seconds: float = 6.0, rounds: int = 3,
               env_kwargs: dict | None = None, num_envs: int = 1,
-              threads: int | None = None) -> dict:
+              threads: int | None = None, workers: int = 1) -> dict:
     """Steps per second (random actions in [−1, 1], resets included) of ``env_id`` — one
-    environment, or ``num_envs`` of them in the vector env on ``threads`` threads — and of one
-    ``Hopper-v5``; ``ratio`` = env / reference."""
+    environment, or ``num_envs`` of them in the vector env on ``threads`` threads (split over
+    ``workers`` processes, :mod:`floatenv.envs.shards`) — and of one ``Hopper-v5``;
+    ``ratio`` = env / reference."""
     import gymnasium as gym
 
     from floatenv.envs import check_env_id
-    from floatenv.envs.vector import PlatformVectorEnv
+    from floatenv.envs.vector import vector_env
 
     check_env_id(env_id)
     if not (np.isfinite(seconds) and seconds > 0):
         raise ValueError(f"--seconds must be > 0, got {seconds}")
-    vector = num_envs != 1 or threads is not None
+    vector = num_envs != 1 or threads is not None or workers != 1
     if vector:
-        env = PlatformVectorEnv(env_id, num_envs, threads=threads, **(env_kwargs or {}))
+        env = vector_env(env_id, num_envs, threads, "next_step", workers, **(env_kwargs or {}))
         rate = _vector_rate
     else:
         env = gym.make(env_id, **(env_kwargs or {}))
@@ -69,10 +70,11 @@ def bench_env(env_id: str, seconds: float = 6.0, rounds: int = 3,
             ours.append(rate(env, block, rng, state))
             theirs.append(_rate(ref, block, rng, {"resets": 0}))
     finally:
-        base = env.envs[0] if vector else env.unwrapped
+        base = (env.envs[0] if workers == 1 else env._probe) if vector else env.unwrapped
         info = {"control_dt_s": base.control_dt, "physics_dt_s": base.dt,
                 "substeps": base.substeps, "model": base.scenario.model,
                 "num_envs": num_envs, "threads": env.threads if vector else 1,
+                "workers": workers,
                 "backend": base.sim.backend, "resets": state["resets"],
                 "hydrodynamics": base.sim.built.params.get("hydrodynamics", "strip")}
         env.close()

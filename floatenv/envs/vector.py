@@ -72,6 +72,23 @@ class PlatformVectorEnv(VectorEnv):
         self._batch.set_models([env.sim.model for env in self.envs])
         self._done = np.zeros(self.num_envs, bool)
         self._obs = create_empty_array(self.single_observation_space, self.num_envs)
+        self._priors = None
+
+    def set_prior(self, settings: dict | None) -> None:
+        """From now on the actions are residuals on each sub-environment's feedback controller
+        of these settings (:mod:`floatenv.control.prior`; None: the actions are the commands);
+        a ``residual_penalty`` comes off each step's reward (training only)."""
+        from floatenv.control.prior import FeedbackPrior
+
+        self._priors = [FeedbackPrior(env, settings) for env in self.envs] if settings \
+            else None
+
+    def observation_index(self, kind: str) -> np.ndarray | None:
+        """The observation entries a residual policy of ``kind`` sees
+        (:func:`floatenv.control.prior.observation_index`)."""
+        from floatenv.control.prior import observation_index
+
+        return observation_index(self.envs[0], kind)
 
     # --------------------------------------------------------------------------- Gym API
     def reset(self, *, seed: int | list[int | None] | None = None,
@@ -116,6 +133,11 @@ class PlatformVectorEnv(VectorEnv):
             observations[i], info = self.envs[i].reset()
             infos = self._add_info(infos, info, i)
         stepping = [i for i in range(n) if not resetting[i]]
+        priors = self._priors
+        if priors is not None:  # the envs are at the coming step's state
+            actions = actions.copy()
+            for i in stepping:
+                actions[i] = priors[i].command(actions[i])
         for i in stepping:  # the actions' control-step work (ValueError names a bad action)
             reasons[i] = self.envs[i].begin_step(actions[i])
         running = [i for i in stepping if reasons[i] is None]
@@ -127,6 +149,8 @@ class PlatformVectorEnv(VectorEnv):
         for i in stepping:
             obs, rewards[i], terminated[i], truncated[i], info = self.envs[i].end_step(
                 reasons[i], diverged.get(i), blocks.get(i))
+            if priors is not None and priors[i].penalty:  # training only (prior.py)
+                rewards[i] -= priors[i].last_penalty
             if self._same_step and (terminated[i] or truncated[i]):
                 info = dict(info, final_obs=obs)
                 obs, reset_info = self.envs[i].reset()
@@ -186,6 +210,21 @@ class PlatformVectorEnv(VectorEnv):
     def get_attr(self, name: str) -> tuple:
         return tuple(getattr(env, name) for env in self.envs)
 
+    def call_at(self, name: str, indices, *args: Any, **kwargs: Any) -> list:
+        """:meth:`call` on the sub-environments ``indices`` only."""
+        out = []
+        for i in indices:
+            attr = getattr(self.envs[i], name)
+            out.append(attr(*args, **kwargs) if callable(attr) else attr)
+        return out
+
+    def get_attr_at(self, name: str, indices) -> list:
+        return [getattr(self.envs[i], name) for i in indices]
+
+    def set_attr_at(self, name: str, value: Any, indices) -> None:
+        for i in indices:
+            setattr(self.envs[i], name, value)
+
     def set_attr(self, name: str, values: Any) -> None:
         if not isinstance(values, (list, tuple)):
             values = [values] * self.num_envs
@@ -198,30 +237,42 @@ class PlatformVectorEnv(VectorEnv):
 
 
 def make_vector_env(num_envs: int = 1, threads: int | None = None,
-                    autoreset_mode: str = "next_step", *, env_id: str,
-                    **env_kwargs: Any) -> PlatformVectorEnv:
-    """``gymnasium.make_vec`` entry point (registered with every floatenv id)."""
+                    autoreset_mode: str = "next_step", workers: int = 1, *, env_id: str,
+                    **env_kwargs: Any) -> VectorEnv:
+    """``gymnasium.make_vec`` entry point (registered with every floatenv id); ``workers`` > 1:
+    the rows split over that many processes (:mod:`floatenv.envs.shards`)."""
     env_kwargs.pop("render_mode", None)
-    return PlatformVectorEnv(env_id, num_envs, threads, autoreset_mode, **env_kwargs)
+    return vector_env(env_id, num_envs, threads, autoreset_mode, workers, **env_kwargs)
+
+
+def vector_env(env_id: str, num_envs: int, threads: int | None = None,
+               autoreset_mode: str = "next_step", workers: int = 1,
+               **env_kwargs: Any) -> VectorEnv:
+    """A :class:`PlatformVectorEnv`, or with ``workers`` > 1 a
+    :class:`~floatenv.envs.shards.ShardedVectorEnv` of that many processes."""
+    _count("workers", workers, 1, 4096)
+    if workers == 1:
+        return PlatformVectorEnv(env_id, num_envs, threads, autoreset_mode, **env_kwargs)
+    from floatenv.envs.shards import ShardedVectorEnv
+
+    return ShardedVectorEnv(env_id, num_envs, threads, autoreset_mode, workers, **env_kwargs)
 
 
 class SB3VecEnv:
-    """stable-baselines3 ``VecEnv`` over a :class:`PlatformVectorEnv` (same-step autoreset,
+    """stable-baselines3 ``VecEnv`` over a :class:`PlatformVectorEnv` or a
+    :class:`~floatenv.envs.shards.ShardedVectorEnv` (same-step autoreset,
     ``terminal_observation`` in the infos); ``enable_switch``: every sub-environment's action
     has the enable channel of :mod:`floatenv.envs.switch`; ``prior``: the actions are
     residuals on each sub-environment's feedback controller of these settings
     (:mod:`floatenv.control.prior`)."""
 
-    def __new__(cls, venv: PlatformVectorEnv, enable_switch: bool = False,
-                prior: dict | None = None):
+    def __new__(cls, venv, enable_switch: bool = False, prior: dict | None = None):
         from stable_baselines3.common.vec_env import VecEnv
 
-        from floatenv.control.prior import FeedbackPrior, observation_index
-
-        priors = [FeedbackPrior(env, prior) for env in venv.envs] if prior else None
+        if prior:
+            venv.set_prior(prior)
         # the observation entries the policy sees (a residual's "slow" observation)
-        index = observation_index(venv.envs[0], (prior or {}).get("residual_observation",
-                                                                  "full"))
+        index = venv.observation_index((prior or {}).get("residual_observation", "full"))
         space = venv.single_observation_space
         if index is not None:
             space = gym.spaces.Box(space.low[index], space.high[index], (len(index),),
@@ -253,15 +304,10 @@ class SB3VecEnv:
                     from floatenv.envs.switch import switched
 
                     actions = np.stack([switched(a) for a in actions])
-                if priors is not None:  # the envs are at the coming step's state
-                    actions = np.stack([p.command(a) for p, a in zip(priors, actions,
-                                                                     strict=True)])
                 self._actions = actions
 
             def step_wait(self):
                 obs, rewards, terminated, truncated, infos = venv.step(self._actions)
-                if priors is not None and priors[0].penalty:  # training only (prior.py)
-                    rewards = rewards - np.array([p.last_penalty for p in priors])
                 dones = terminated | truncated
                 out = []
                 for i in range(self.num_envs):
@@ -277,15 +323,14 @@ class SB3VecEnv:
                 venv.close()
 
             def get_attr(self, attr_name, indices=None):
-                return [getattr(venv.envs[i], attr_name) for i in self._get_indices(indices)]
+                return venv.get_attr_at(attr_name, list(self._get_indices(indices)))
 
             def set_attr(self, attr_name, value, indices=None) -> None:
-                for i in self._get_indices(indices):
-                    setattr(venv.envs[i], attr_name, value)
+                venv.set_attr_at(attr_name, value, list(self._get_indices(indices)))
 
             def env_method(self, method_name, *method_args, indices=None, **method_kwargs):
-                return [getattr(venv.envs[i], method_name)(*method_args, **method_kwargs)
-                        for i in self._get_indices(indices)]
+                return venv.call_at(method_name, list(self._get_indices(indices)),
+                                    *method_args, **method_kwargs)
 
             def env_is_wrapped(self, wrapper_class, indices=None):
                 return [False for _ in self._get_indices(indices)]
