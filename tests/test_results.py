@@ -42,3 +42,17 @@ def test_shipped_v1_section_states_the_still_water_verdict():
     lines = v1_section(AGENTS / "SemiBallast-v1", "floatenv/SemiBallast-v1")
     still = [line for line in lines if line.startswith("Still water")]
     assert len(still) == 1 and ("at rest (heave < 1 cm, inclination < 0.1°): " in still[0])
+
+
+def test_every_evaluation_record_names_its_shipped_policy():
+    """An evaluation record's ``policy`` is the repository path of the policy it scored (so a
+    reader can re-run it), not where the run happened to be when it was evaluated."""
+    import json
+
+    records = sorted(AGENTS.rglob("evaluation*.json"))
+    assert records
+    root = AGENTS.parent
+    for path in records:
+        policy = json.loads(path.read_text())["policy"]
+        assert not Path(policy).is_absolute(), f"{path}: {policy}"
+        assert (root / policy).is_file(), f"{path}: {policy}"
