@@ -144,6 +144,26 @@ def test_headings_are_interpolated_round_the_circle(spar_flow):
                                             table_value(flow, 30, -165)), rtol=1e-12, atol=1e-9)
 
 
+def test_many_components_interpolate_as_each_alone(spar_flow):
+    """The batched excitation interpolation (set_sea's, tail_shares') gives each component
+    exactly what the scalar formula gives it alone: several headings in one call, on and
+    between the BEM headings, inside and beyond the grid."""
+    _, flow = spar_flow
+    rng = np.random.default_rng(4)
+    omega = np.r_[rng.uniform(0.05, 1.2 * flow.omega[-1], 40), flow.omega[[0, 10, -1]]]
+    beta = np.radians(rng.choice([0.0, 7.5, 15.0, -172.5, 90.0, 33.0], len(omega)))
+    got = flow._interpolate_many(omega, beta)
+    table, grid = flow.table_excitation, flow.table_omega
+    for m, (w, b) in enumerate(zip(omega, beta, strict=True)):
+        j0, j1, t = flow._heading_weights(float(b))
+        for i in range(6):
+            a = np.interp(w, grid, table[:, j0, i].real) + 1j * np.interp(w, grid,
+                                                                           table[:, j0, i].imag)
+            c = np.interp(w, grid, table[:, j1, i].real) + 1j * np.interp(w, grid,
+                                                                           table[:, j1, i].imag)
+            assert got[m, i] == a + t * (c - a)
+
+
 def test_mirrored_headings_of_a_symmetric_hull(spar_flow):
     """X(−β) = diag(1, −1, 1, −1, 1, −1) X(β) (the hull is symmetric about y = 0)."""
     _, flow = spar_flow

@@ -211,15 +211,26 @@ class PotentialFlowModel(ForceModel):
 
     def _interpolate(self, omega: float, beta: float) -> np.ndarray:
         """X(ω, β) (6,) per metre of amplitude, crest at the origin (module docstring)."""
-        j0, j1, w = self._heading_weights(beta)
+        return self._interpolate_many(np.array([omega], float), np.array([beta], float))[0]
+
+    def _interpolate_many(self, omega: np.ndarray, beta: np.ndarray) -> np.ndarray:
+        """X(ω_m, β_m) (M, 6) of many wave components: the components of one heading pair
+        interpolated together (numpy's interp is element-wise, so each row is what
+        :meth:`_interpolate` of that component alone gives)."""
+        omega = np.asarray(omega, float)
         table, grid = self.table_excitation, self.table_omega
-        out = np.empty(6, complex)
-        for i in range(6):
-            a = np.interp(omega, grid, table[:, j0, i].real) + \
-                1j * np.interp(omega, grid, table[:, j0, i].imag)
-            b = np.interp(omega, grid, table[:, j1, i].real) + \
-                1j * np.interp(omega, grid, table[:, j1, i].imag)
-            out[i] = a + w * (b - a)
+        out = np.empty((len(omega), 6), complex)
+        pairs: dict[tuple[int, int, float], list[int]] = {}
+        for m, b in enumerate(np.asarray(beta, float)):
+            pairs.setdefault(self._heading_weights(float(b)), []).append(m)
+        for (j0, j1, w), rows in pairs.items():
+            x = omega[rows]
+            for i in range(6):
+                a = np.interp(x, grid, table[:, j0, i].real) + \
+                    1j * np.interp(x, grid, table[:, j0, i].imag)
+                b = np.interp(x, grid, table[:, j1, i].real) + \
+                    1j * np.interp(x, grid, table[:, j1, i].imag)
+                out[rows, i] = a + w * (b - a)
         return out
 
     def frequency_range(self) -> tuple[float, float]:
@@ -272,8 +283,7 @@ class PotentialFlowModel(ForceModel):
         w = np.asarray(sea.omega, float)
         a = np.asarray(sea.amplitude, float)
         high = self.frequency_range()[1]
-        x = np.array([self._interpolate(min(float(wm), high), float(bm))
-                      for wm, bm in zip(w, sea.heading, strict=True)])
+        x = self._interpolate_many(np.minimum(w, high), sea.heading)
         power = (a**2 / w**4)[:, None] * np.abs(x) ** 2
         total = power.sum(axis=0)
         tail = power[w > high * (1 + 1e-12)].sum(axis=0)
@@ -292,12 +302,11 @@ class PotentialFlowModel(ForceModel):
         if len(sea.amplitude) == 0:
             self._excitation = None
             return
-        out = np.empty((6, len(sea.amplitude)), dtype=complex)
-        for m, (w, beta) in enumerate(zip(sea.omega, sea.heading, strict=True)):
-            xm = self._interpolate(float(w), float(beta))
-            spatial = sea.kx[m] * self.reference[0] + sea.ky[m] * self.reference[1]
-            out[:, m] = sea.amplitude[m] * xm * np.exp(1j * (sea.phase[m] - spatial))
-        self._excitation = out
+        x = self._interpolate_many(sea.omega, sea.heading)
+        spatial = np.asarray(sea.kx) * self.reference[0] + np.asarray(sea.ky) * self.reference[1]
+        phase = np.exp(1j * (np.asarray(sea.phase) - spatial))
+        self._excitation = np.ascontiguousarray((np.asarray(sea.amplitude)[:, None] * x
+                                                 * phase[:, None]).T)
 
     def frequency_terms(self, omega: float, heading: float = 0.0
                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
