@@ -32,7 +32,7 @@ from gymnasium.vector.utils import batch_space
 
 from floatenv.envs import check_env_id
 from floatenv.envs.base import checked_action
-from floatenv.envs.vector import AUTORESET_MODES, _count
+from floatenv.envs.vector import _count, action_batch, check_autoreset, row_seeds
 
 
 def shard_sizes(num_envs: int, workers: int) -> list[int]:
@@ -53,10 +53,7 @@ class ShardedVectorEnv(VectorEnv):
         cpus = os.cpu_count() or 1
         self.threads = _count("threads", cpus if threads is None else threads, 1, 1024)
         self.workers = _count("workers", workers, 1, self.num_envs)
-        if autoreset_mode not in AUTORESET_MODES:
-            raise ValueError(f"autoreset_mode must be one of {', '.join(AUTORESET_MODES)}, got "
-                             f"{autoreset_mode!r}")
-        self.metadata = {"autoreset_mode": AUTORESET_MODES[autoreset_mode]}
+        self.metadata = check_autoreset(autoreset_mode)
         # one local environment for the spaces and the observation's layout (never stepped)
         self._probe = gym.make(env_id, disable_env_checker=True, **env_kwargs).unwrapped
         self.spec = self._probe.spec
@@ -86,30 +83,15 @@ class ShardedVectorEnv(VectorEnv):
     # --------------------------------------------------------------------------- Gym API
     def reset(self, *, seed: int | list[int | None] | None = None,
               options: dict | None = None):
-        seeds = self._seeds(seed)
+        seeds = row_seeds(seed, self.num_envs)
         for k, pipe in enumerate(self._pipes):
             pipe.send(("reset", (seeds[self._offsets[k]:self._offsets[k + 1]], options)))
         parts = self._gather(self._pipes)
         return np.concatenate([obs for obs, _ in parts]), \
             merge_infos([info for _, info in parts], self.sizes)
 
-    def _seeds(self, seed) -> list[int | None]:
-        if seed is None:
-            return [None] * self.num_envs
-        if isinstance(seed, (int, np.integer)):
-            return [int(seed) + i for i in range(self.num_envs)]
-        seeds = list(seed)
-        if len(seeds) != self.num_envs:
-            raise ValueError(f"reset(seed=...) needs one seed per sub-environment "
-                             f"({self.num_envs}), got {len(seeds)}")
-        return seeds
-
     def step(self, actions):
-        actions = np.asarray(actions, dtype=np.float32)
-        expected = (self.num_envs, *self.single_action_space.shape)
-        if actions.shape != expected:
-            raise ValueError(f"actions must have shape {expected} (num_envs, action size), "
-                             f"got {actions.shape}")
+        actions = action_batch(actions, self.num_envs, self.single_action_space)
         if not (np.all(np.isfinite(actions)) and np.all(np.abs(actions) <= 1.0 + 1e-6)):
             for a in actions:  # refused whole, before any shard moves (ValueError names it)
                 checked_action(a, self.single_action_space.shape)

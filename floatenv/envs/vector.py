@@ -43,6 +43,37 @@ def _count(name: str, value: Any, low: int, high: int) -> int:
     return int(value)
 
 
+def check_autoreset(mode: str) -> dict:
+    """The vector env's ``metadata`` for autoreset ``mode``; ValueError naming the modes."""
+    if mode not in AUTORESET_MODES:
+        raise ValueError(f"autoreset_mode must be one of {', '.join(AUTORESET_MODES)}, got "
+                         f"{mode!r}")
+    return {"autoreset_mode": AUTORESET_MODES[mode]}
+
+
+def action_batch(actions, num_envs: int, space: gym.spaces.Box) -> np.ndarray:
+    """``actions`` as a float32 (num_envs, action size) array; ValueError naming the shape."""
+    actions = np.asarray(actions, dtype=np.float32)
+    expected = (num_envs, *space.shape)
+    if actions.shape != expected:
+        raise ValueError(f"actions must have shape {expected} (num_envs, action size), got "
+                         f"{actions.shape}")
+    return actions
+
+
+def row_seeds(seed, num_envs: int) -> list[int | None]:
+    """Each row's reset seed: None, ``seed + k`` for one integer, or one per row."""
+    if seed is None:
+        return [None] * num_envs
+    if isinstance(seed, (int, np.integer)):
+        return [int(seed) + i for i in range(num_envs)]
+    seeds = list(seed)
+    if len(seeds) != num_envs:
+        raise ValueError(f"reset(seed=...) needs one seed per sub-environment ({num_envs}), "
+                         f"got {len(seeds)}")
+    return seeds
+
+
 class PlatformVectorEnv(VectorEnv):
     """``num_envs`` platform environments of ``env_id`` on ``threads`` threads (see the module
     docstring); ``env_kwargs`` go to every sub-environment."""
@@ -53,10 +84,7 @@ class PlatformVectorEnv(VectorEnv):
         self.num_envs = _count("num_envs", num_envs, 1, 4096)
         cpus = os.cpu_count() or 1
         self.threads = _count("threads", cpus if threads is None else threads, 1, 1024)
-        if autoreset_mode not in AUTORESET_MODES:
-            raise ValueError(f"autoreset_mode must be one of {', '.join(AUTORESET_MODES)}, got "
-                             f"{autoreset_mode!r}")
-        self.metadata = {"autoreset_mode": AUTORESET_MODES[autoreset_mode]}
+        self.metadata = check_autoreset(autoreset_mode)
         self._same_step = autoreset_mode == "same_step"
         self.envs = [gym.make(env_id, disable_env_checker=True, **env_kwargs).unwrapped
                      for _ in range(self.num_envs)]
@@ -93,7 +121,7 @@ class PlatformVectorEnv(VectorEnv):
     # --------------------------------------------------------------------------- Gym API
     def reset(self, *, seed: int | list[int | None] | None = None,
               options: dict | None = None):
-        seeds = self._seeds(seed)
+        seeds = row_seeds(seed, self.num_envs)
         infos: dict = {}
         observations = []
         for i, (env, s) in enumerate(zip(self.envs, seeds, strict=True)):
@@ -104,23 +132,8 @@ class PlatformVectorEnv(VectorEnv):
         return concatenate(self.single_observation_space, observations, self._obs).copy(), \
             infos
 
-    def _seeds(self, seed) -> list[int | None]:
-        if seed is None:
-            return [None] * self.num_envs
-        if isinstance(seed, (int, np.integer)):
-            return [int(seed) + i for i in range(self.num_envs)]
-        seeds = list(seed)
-        if len(seeds) != self.num_envs:
-            raise ValueError(f"reset(seed=...) needs one seed per sub-environment "
-                             f"({self.num_envs}), got {len(seeds)}")
-        return seeds
-
     def step(self, actions):
-        actions = np.asarray(actions, dtype=np.float32)
-        expected = (self.num_envs, *self.single_action_space.shape)
-        if actions.shape != expected:
-            raise ValueError(f"actions must have shape {expected} (num_envs, action size), "
-                             f"got {actions.shape}")
+        actions = action_batch(actions, self.num_envs, self.single_action_space)
         n = self.num_envs
         rewards = np.zeros(n)
         terminated = np.zeros(n, bool)
