@@ -31,16 +31,20 @@ MODEL_CASES: list[tuple[str, dict, str]] = [
     ("semisub_1500m", {}, "jonswap"),
     ("oc4_semi", {}, "jonswap"),
 ]
-ENV_CASES: list[tuple[str, int, int | None, dict]] = [
-    ("floatenv/SparBallast-v0", 1, None, {}),
-    ("floatenv/SparBallast-v0", 1, None, {"hydrodynamics": "potential"}),
-    ("floatenv/SparTension-v0", 1, None, {}),
-    ("floatenv/SemiBallast-v0", 1, None, {}),
-    ("floatenv/SemiBallast-v0", 1, None, {"hydrodynamics": "potential"}),
-    ("floatenv/SemiTension-v0", 1, None, {}),
-    ("floatenv/SemiBallast-v1", 1, None, {}),
-    ("floatenv/SparBallast-v0", 16, 2, {}),
-    ("floatenv/SemiBallast-v0", 16, 2, {}),
+#: (env id, sub-environments, threads, model params, worker processes)
+ENV_CASES: list[tuple[str, int, int | None, dict, int]] = [
+    ("floatenv/SparBallast-v0", 1, None, {}, 1),
+    ("floatenv/SparBallast-v0", 1, None, {"hydrodynamics": "potential"}, 1),
+    ("floatenv/SparTension-v0", 1, None, {}, 1),
+    ("floatenv/SemiBallast-v0", 1, None, {}, 1),
+    ("floatenv/SemiBallast-v0", 1, None, {"hydrodynamics": "potential"}, 1),
+    ("floatenv/SemiTension-v0", 1, None, {}, 1),
+    ("floatenv/SemiBallast-v1", 1, None, {}, 1),
+    ("floatenv/SemiBallast-v1", 1, None, {"hydrodynamics": "potential"}, 1),
+    ("floatenv/SparBallast-v0", 16, 2, {}, 1),
+    ("floatenv/SparBallast-v0", 16, 2, {}, 2),
+    ("floatenv/SemiBallast-v0", 16, 2, {}, 1),
+    ("floatenv/SemiBallast-v0", 16, 2, {}, 2),
 ]
 
 
@@ -73,11 +77,12 @@ def main(argv: list[str] | None = None) -> int:
             models.append(rec)
             print(f"{rec['command']}: ratio {rec['ratio']:.3f}", file=sys.stderr)
     if not args.skip_envs:
-        for env_id, n, threads, params in ENV_CASES:
+        for env_id, n, threads, params, workers in ENV_CASES:
             kwargs = {"model_params": params} if params else None
             rec = bench_env(env_id, seconds=args.seconds, num_envs=n, threads=threads,
-                            env_kwargs=kwargs)
+                            env_kwargs=kwargs, workers=workers)
             vec = f" --n-envs {n} --threads {threads}" if n > 1 else ""
+            vec += f" --workers {workers}" if workers > 1 else ""
             extra = "".join(f" --param {k}={v}" for k, v in params.items())
             rec["command"] = f"floatenv bench-env {env_id}{extra}{vec}"
             envs.append(rec)
