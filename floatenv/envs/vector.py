@@ -214,14 +214,10 @@ class PlatformVectorEnv(VectorEnv):
     # ------------------------------------------------------------------------- helpers
     def call(self, name: str, *args: Any, **kwargs: Any) -> tuple:
         """Call a method (or read an attribute) of every sub-environment."""
-        out = []
-        for env in self.envs:
-            attr = getattr(env, name)
-            out.append(attr(*args, **kwargs) if callable(attr) else attr)
-        return tuple(out)
+        return tuple(self.call_at(name, range(self.num_envs), *args, **kwargs))
 
     def get_attr(self, name: str) -> tuple:
-        return tuple(getattr(env, name) for env in self.envs)
+        return tuple(self.get_attr_at(name, range(self.num_envs)))
 
     def call_at(self, name: str, indices, *args: Any, **kwargs: Any) -> list:
         """:meth:`call` on the sub-environments ``indices`` only."""
