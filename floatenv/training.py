@@ -52,6 +52,7 @@ import numpy as np
 
 from floatenv.checks import reject_unknown
 from floatenv.control.prior import (
+    BASELINES,
     OBSERVATIONS,
     PRIORS,
     PROJECTIONS,
@@ -101,6 +102,9 @@ DEFAULT_HYPERPARAMS: dict[str, Any] = {
     # training only: the reward loses residual_penalty × mean((a − a_fb)²), the squared
     # deviation of the command from the feedback's (floatenv.control.prior)
     "residual_penalty": 0.0,
+    # training only: "feedback" — the reward is the agent's minus that of a twin run by the
+    # feedback alone on the same episode (floatenv.control.prior)
+    "reward_baseline": "none",
     "algorithm": "ppo",
 }
 #: default SAC hyperparameters (stable-baselines3's, except the ones floatenv shares with PPO)
@@ -111,7 +115,7 @@ DEFAULT_SAC_HYPERPARAMS: dict[str, Any] = {
     "normalize": DEFAULT_HYPERPARAMS["normalize"], "policy_kwargs": "dict(net_arch=[256, 256])",
     "enable_switch": False, "prior": "none", "residual_scale": 1.0,
     "residual_projection": "none", "residual_observation": "full", "residual_penalty": 0.0,
-    "algorithm": "sac",
+    "reward_baseline": "none", "algorithm": "sac",
 }
 #: the hyperparameters each algorithm takes, besides the shared ones (COMMON_KEYS)
 ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
@@ -123,8 +127,8 @@ ALGORITHM_KEYS: dict[str, tuple[str, ...]] = {
             "policy_kwargs"),
 }
 COMMON_KEYS = ("algorithm", "prior", "residual_scale", "residual_projection",
-               "residual_observation", "residual_penalty", "policy", "n_envs", "n_timesteps",
-               "normalize", "enable_switch", "env_kwargs")
+               "residual_observation", "residual_penalty", "reward_baseline", "policy",
+               "n_envs", "n_timesteps", "normalize", "enable_switch", "env_kwargs")
 DEFAULTS = {"ppo": DEFAULT_HYPERPARAMS, "sac": DEFAULT_SAC_HYPERPARAMS}
 #: validation episodes are evaluation_seeds(VALIDATION_SEED, n)
 VALIDATION_SEED = 500_000_000
@@ -177,6 +181,7 @@ HYPERPARAM_RULES: dict[str, tuple[str, float, float]] = {
     "algorithm": ("str", 0, 0), "prior": ("str", 0, 0),
     "residual_scale": ("float", *RESIDUAL_SCALE_RANGE), "residual_projection": ("str", 0, 0),
     "residual_observation": ("str", 0, 0), "residual_penalty": ("float", *RESIDUAL_PENALTY_RANGE),
+    "reward_baseline": ("str", 0, 0),
     "buffer_size": ("int", 1, 1e9), "learning_starts": ("int", 0, 1e12),
     "tau": ("float", 0.0, 1.0), "train_freq": ("int", 1, 1e9),
     "gradient_steps": ("int", -1, 1e6),
@@ -185,7 +190,8 @@ POLICIES = ("MlpPolicy",)
 #: the values of the string hyperparameters
 CHOICES: dict[str, tuple[str, ...]] = {"policy": POLICIES, "algorithm": tuple(ALGORITHM_KEYS),
                                        "prior": PRIORS, "residual_projection": PROJECTIONS,
-                                       "residual_observation": OBSERVATIONS}
+                                       "residual_observation": OBSERVATIONS,
+                                       "reward_baseline": BASELINES}
 NORMALIZE_KEYS = ("norm_obs", "norm_reward", "clip_obs", "clip_reward", "epsilon")
 POLICY_KWARGS = ("net_arch", "log_std_init", "ortho_init", "full_std", "squash_output",
                  "use_expln", "share_features_extractor", "clip_mean")
@@ -244,7 +250,7 @@ def check_hyperparams(params: dict[str, Any], env_id: str, where: str = "config"
         raise ValueError(f"{where} prior {out['prior']} and enable_switch: a residual on the "
                          "feedback controller has no enable channel; set enable_switch false")
     shaped = [k for k in ("residual_scale", "residual_projection", "residual_observation",
-                          "residual_penalty")
+                          "residual_penalty", "reward_baseline")
               if k in out and out[k] != DEFAULTS[algorithm][k]]
     if shaped and out.get("prior", "none") == "none":
         raise ValueError(f"{where} {', '.join(shaped)}: only a residual policy has a residual "
@@ -506,7 +512,8 @@ def _prior_record(env_id: str, env_kwargs: dict, params: dict) -> dict | None:
                 "residual_scale": float(params.get("residual_scale", 1.0)),
                 "residual_projection": params.get("residual_projection", "none"),
                 "residual_observation": params.get("residual_observation", "full"),
-                "residual_penalty": float(params.get("residual_penalty", 0.0))}
+                "residual_penalty": float(params.get("residual_penalty", 0.0)),
+                "reward_baseline": params.get("reward_baseline", "none")}
     finally:
         env.close()
 

@@ -270,3 +270,35 @@ def test_residual_penalty_is_the_squared_deviation_from_feedback():
         assert 0.0 < plain[1] - half[1] == pytest.approx((plain[1] - full[1]) / 2, rel=1e-4)
     for v in venvs:
         v.close()
+
+
+@pytest.mark.parametrize("mode", ["same_step", "next_step"])
+def test_feedback_twin_baseline_cancels_the_episode(mode):
+    """reward_baseline: feedback — with a zero residual the agent is its twin, so every reward
+    is exactly 0 through episode ends and resets; with a residual, each reward is the plain
+    reward minus that of the feedback alone on the same episode (a vector env of zero
+    residuals with the same seeds)."""
+    from floatenv.envs.vector import PlatformVectorEnv
+
+    twin = {**SETTINGS, "reward_baseline": "feedback"}
+
+    def venv(settings):
+        v = PlatformVectorEnv(ENV, 2, 1, mode, scenario=FAST)
+        v.set_prior(settings)
+        v.reset(seed=17)
+        return v
+
+    paired, plain, alone = venv(twin), venv(SETTINGS), venv(SETTINGS)
+    zero = np.zeros((2, 1), np.float32)
+    residual = np.array([[0.0], [0.5]], np.float32)
+    ends = 0
+    for _ in range(2 * plain.envs[0].n_steps + 3):  # past two episode ends
+        r_pair, r_plain, r_alone = (v.step(a)[1] for v, a in ((paired, residual),
+                                                               (plain, residual),
+                                                               (alone, zero)))
+        assert r_pair[0] == 0.0  # the zero-residual row is its own twin
+        assert r_pair[1] == r_plain[1] - r_alone[1]
+        ends += int(plain.envs[0].control_step == 0)
+    assert ends >= 1 and np.any(r_plain != 0.0)
+    for v in (paired, plain, alone):
+        v.close()

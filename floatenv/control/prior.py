@@ -41,6 +41,17 @@ feedback command that a residual must out-earn (a weight-decay on the action, as
 policy learning's "stay near the base controller").  Validation and evaluation score the
 environment's cost, without it.
 
+With ``reward_baseline: feedback`` (training only) every training environment has a twin: the
+same environment on the same episode (the same seed: sea, wind, loading, start) run by the tuned
+feedback alone (:class:`FeedbackTwin`), and the reward of each step is the agent's minus the
+twin's.  The twin's reward does not depend on the agent's actions, so the optimal policy is
+unchanged (the expected return moves by a constant), but the spread of the returns across
+episodes — many times the ≈ 2 % a causal residual can gain — cancels: what is left is what the
+residual did (common random numbers; e.g. Glasserman & Yao 1992, *Some guidelines and
+guarantees for common random numbers*, Management Science 38(6)).  It costs a second
+simulation per training environment.  With a zero residual the agent is its twin and every
+reward is 0 (tested).
+
 The prior is deterministic and keeps its own state (the filtered inclination), which it
 re-initialises whenever its environment is at the start of an episode
 (:attr:`PlatformEnv.control_step <floatenv.envs.base.PlatformEnv.control_step>` = 0), so it
@@ -56,6 +67,8 @@ PRIORS = ("none", "feedback")
 #: what the residual may do ("none": all of [−1, 1]ⁿ; "no-circulation": module docstring)
 PROJECTIONS = ("none", "no-circulation")
 
+#: the training reward's baseline ("none"; "feedback": the agent's minus its feedback twin's)
+BASELINES = ("none", "feedback")
 #: what the residual policy observes ("full": the environment's observation; "slow": below)
 OBSERVATIONS = ("full", "slow")
 #: the parts of the observation (PlatformEnv.observation_groups) a "slow" residual sees: no
@@ -168,3 +181,26 @@ def with_residual(prior: np.ndarray, residual: np.ndarray) -> np.ndarray:
     """The actuators' command: prior plus residual, clipped to [−1, 1] (float32)."""
     a = np.asarray(prior, np.float32) + np.asarray(residual, np.float32).reshape(-1)
     return np.clip(a, -1.0, 1.0).astype(np.float32)
+
+
+class FeedbackTwin:
+    """The feedback controller alone on a copy of a training environment, kept on the
+    agent's episode (module docstring, ``reward_baseline``): :meth:`reset` with the agent's
+    episode seed after each of its resets, :meth:`step` once per agent step (its reward; 0
+    once the twin's episode has ended before the agent's)."""
+
+    def __init__(self, env, settings: dict) -> None:
+        self.env = env
+        self.prior = FeedbackPrior(env, settings)
+        self.running = False
+
+    def reset(self, episode_seed: int, options: dict | None = None) -> None:
+        self.env.reset(seed=int(episode_seed), options=options)
+        self.running = True
+
+    def step(self) -> float:
+        if not self.running:
+            return 0.0
+        _, reward, terminated, truncated, _ = self.env.step(self.prior())
+        self.running = not (terminated or truncated)
+        return float(reward)

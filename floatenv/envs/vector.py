@@ -86,8 +86,8 @@ class PlatformVectorEnv(VectorEnv):
         self.threads = _count("threads", cpus if threads is None else threads, 1, 1024)
         self.metadata = check_autoreset(autoreset_mode)
         self._same_step = autoreset_mode == "same_step"
-        self.envs = [gym.make(env_id, disable_env_checker=True, **env_kwargs).unwrapped
-                     for _ in range(self.num_envs)]
+        self._make = lambda: gym.make(env_id, disable_env_checker=True, **env_kwargs).unwrapped
+        self.envs = [self._make() for _ in range(self.num_envs)]
         first = self.envs[0]
         self.spec = first.spec
         self.render_mode = None
@@ -101,15 +101,27 @@ class PlatformVectorEnv(VectorEnv):
         self._done = np.zeros(self.num_envs, bool)
         self._obs = create_empty_array(self.single_observation_space, self.num_envs)
         self._priors = None
+        self._twins = None
 
     def set_prior(self, settings: dict | None) -> None:
         """From now on the actions are residuals on each sub-environment's feedback controller
         of these settings (:mod:`floatenv.control.prior`; None: the actions are the commands);
-        a ``residual_penalty`` comes off each step's reward (training only)."""
-        from floatenv.control.prior import FeedbackPrior
+        training only: a ``residual_penalty`` comes off each step's reward, and with
+        ``reward_baseline: feedback`` so does the reward of each row's feedback twin (from the
+        next reset on)."""
+        from floatenv.control.prior import FeedbackPrior, FeedbackTwin
 
         self._priors = [FeedbackPrior(env, settings) for env in self.envs] if settings \
             else None
+        self._twins = [FeedbackTwin(self._make(), settings) for _ in self.envs] \
+            if settings and settings.get("reward_baseline", "none") == "feedback" else None
+
+    def _reset_row(self, i: int, seed: int | None = None, options: dict | None = None):
+        """Reset row ``i`` (and its feedback twin on the same episode)."""
+        out = self.envs[i].reset(seed=seed, options=options)
+        if self._twins is not None:
+            self._twins[i].reset(self.envs[i].episode_seed, options)
+        return out
 
     def observation_index(self, kind: str) -> np.ndarray | None:
         """The observation entries a residual policy of ``kind`` sees
@@ -124,8 +136,8 @@ class PlatformVectorEnv(VectorEnv):
         seeds = row_seeds(seed, self.num_envs)
         infos: dict = {}
         observations = []
-        for i, (env, s) in enumerate(zip(self.envs, seeds, strict=True)):
-            obs, info = env.reset(seed=s, options=options)
+        for i, s in enumerate(seeds):
+            obs, info = self._reset_row(i, s, options)
             observations.append(obs)
             infos = self._add_info(infos, info, i)
         self._done[:] = False
@@ -143,7 +155,7 @@ class PlatformVectorEnv(VectorEnv):
         reasons: list = [None] * n
         resetting = self._done.copy() if not self._same_step else np.zeros(n, bool)
         for i in np.flatnonzero(resetting):
-            observations[i], info = self.envs[i].reset()
+            observations[i], info = self._reset_row(i)
             infos = self._add_info(infos, info, i)
         stepping = [i for i in range(n) if not resetting[i]]
         priors = self._priors
@@ -164,9 +176,11 @@ class PlatformVectorEnv(VectorEnv):
                 reasons[i], diverged.get(i), blocks.get(i))
             if priors is not None and priors[i].penalty:  # training only (prior.py)
                 rewards[i] -= priors[i].last_penalty
+            if self._twins is not None:  # training only: the twin's reward (prior.py)
+                rewards[i] -= self._twins[i].step()
             if self._same_step and (terminated[i] or truncated[i]):
                 info = dict(info, final_obs=obs)
-                obs, reset_info = self.envs[i].reset()
+                obs, reset_info = self._reset_row(i)
                 info["final_info"] = dict(reset_info)
             observations[i] = obs
             infos = self._add_info(infos, info, i)
@@ -241,7 +255,7 @@ class PlatformVectorEnv(VectorEnv):
             setattr(env, name, value)
 
     def close_extras(self, **kwargs: Any) -> None:
-        for env in self.envs:
+        for env in self.envs + [t.env for t in self._twins or []]:
             env.close()
 
 
