@@ -19,6 +19,8 @@ floatenv/SemiBallast-v1:
   prior: feedback
   residual_scale: 0.5
   residual_projection: no-circulation
+  residual_observation: slow
+  residual_penalty: 0.05
   algorithm: ppo
   n_timesteps: 250000
   env_kwargs:
