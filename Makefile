@@ -22,8 +22,8 @@ $(STAMP): pyproject.toml $(NATIVE)
 ## demo: the main job end to end in a few minutes: a decay test and an RAO sweep of the
 ## heave-plate spar (seed 000), a short irregular-sea run, one held-out episode of the trained
 ## PPO agent of floatenv/SparBallast-v0 against the best-fixed design, a video of the two
-## side by side, and a time lapse of a 30-minute SemiBallast-v1 episode (trim feedback against
-## best-fixed; the full validation report: make validate)
+## side by side, and a time lapse of a 30-minute SemiBallast-v1 episode (the trained PPO
+## agent against best-fixed; the full validation report: make validate)
 demo: $(STAMP)
 	mkdir -p $(OUT)
 	$(BIN)/floatenv models
@@ -41,11 +41,11 @@ demo: $(STAMP)
 	$(BIN)/floatenv render floatenv/SparBallast-v0 --policy agents/SparBallast/policy.zip \
 	    --compare best-fixed --seed 3 --seconds 40 --fps 10 --width 480 --height 270 \
 	    --out $(OUT)/spar_ballast_ppo_vs_best_fixed.mp4
-	@echo "--- floatenv/SemiBallast-v1: a 30-minute episode of drifting wind, gusts, turbine start-ups and shut-downs, 60x time lapse: tuned trim feedback | best-fixed"
-	$(BIN)/floatenv render floatenv/SemiBallast-v1 --policy feedback --compare best-fixed --seed 3 \
-	    --seconds 1800 --speed 60 --fps 25 --width 480 --height 270 \
-	    --out $(OUT)/semi_ballast_v1_feedback_vs_best_fixed.mp4
-	@echo "demo outputs in $(OUT)/ (simulation: $(OUT)/spar_jonswap.csv, videos: $(OUT)/spar_ballast_ppo_vs_best_fixed.mp4, $(OUT)/semi_ballast_v1_feedback_vs_best_fixed.mp4; full validation report: make validate)"
+	@echo "--- floatenv/SemiBallast-v1: a 30-minute episode of drifting wind, gusts, turbine start-ups and shut-downs, 60x time lapse: trained PPO agent (residual on the tuned feedback) | best-fixed"
+	$(BIN)/floatenv render floatenv/SemiBallast-v1 --policy agents/SemiBallast-v1/policy.zip \
+	    --compare best-fixed --seed 3 --seconds 1800 --speed 60 --fps 25 --width 480 --height 270 \
+	    --out $(OUT)/semi_ballast_v1_ppo_vs_best_fixed.mp4
+	@echo "demo outputs in $(OUT)/ (simulation: $(OUT)/spar_jonswap.csv, videos: $(OUT)/spar_ballast_ppo_vs_best_fixed.mp4, $(OUT)/semi_ballast_v1_ppo_vs_best_fixed.mp4; full validation report: make validate)"
 
 ## test: the fast test suite (slow tests: make test-all)
 # the fast suite, then the installed-package check (the wheel in a fresh venv, a few minutes)

@@ -2,9 +2,9 @@
 # Rebuild everything in agents/: PPO training (sequential; n_envs copies from ppo.yml), the five
 # baselines and the PPO evaluation on 30 held-out episodes (seed 0: episode seeds 1e9 … 1e9+29),
 # the results table agents/RESULTS.md.  Usage: agents/reproduce.sh [train|baselines|evaluate|table|v1]
-# v1: SemiBallast-v1 as in agents/SemiBallast-v1/TRAINING.md: the shipped PPO of protocol 4 (3 seeds, shaped residuals
-# on the tuned feedback with the training penalty) and SAC of protocol 2, 4 copies each; the held-out and second-block
-# records; not part of "all")
+# v1: SemiBallast-v1 as in agents/SemiBallast-v1/TRAINING.md: the shipped PPO of protocol 5 (3 seeds, shaped residuals
+# on the tuned feedback, rewards against a feedback twin on the same episode) and SAC of protocol 2, 4 copies each; the
+# held-out and second-block records; not part of "all")
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=.venv/bin
@@ -42,7 +42,7 @@ if [[ $step == v1 ]]; then
   D=agents/SemiBallast-v1
   R=${RUNS:-runs/SemiBallast-v1}
   for seed in 0 1 2; do
-    $BIN/floatenv train $E --config $D/ppo_v4.yml --timesteps 250000 --n-envs 4 --threads 1 \
+    $BIN/floatenv train $E --config $D/ppo_v5.yml --timesteps 150000 --n-envs 4 --threads 1 \
       --seed $seed --out $R/ppo_s$seed --checkpoint-every 50000 --validation-episodes 10 --no-progress
   done
   $BIN/floatenv train $E --config $D/sac_v2.yml --timesteps 120000 --n-envs 4 --threads 1 \

@@ -20,9 +20,10 @@ floatenv/SemiBallast-v1:
   residual_scale: 0.5
   residual_projection: no-circulation
   residual_observation: slow
-  residual_penalty: 0.05
+  residual_penalty: 0.0
+  reward_baseline: feedback
   algorithm: ppo
-  n_timesteps: 250000
+  n_timesteps: 150000
   env_kwargs:
     start_state:
     - -0.45897839367950133
