@@ -5,9 +5,9 @@ A :class:`~floatenv.envs.vector.PlatformVectorEnv` steps the physics of all its 
 limits, observation) is Python, which holds the interpreter lock: N rows run it one after
 another on one core while the other cores idle.  :class:`ShardedVectorEnv` runs ``workers``
 such vector envs ("shards") in as many processes, each with its share of the rows and of the
-threads, so the Python of the shards runs on that many cores at once.  Measured on the 2-core
-development machine (README, Performance): 16 SparBallast-v0 rows as 2 shards of 8 on one
-thread each make 1.3–1.6× the steps of one vector env of 16 on 2 threads.
+threads, so the Python of the shards runs on that many cores at once.  On the 2-vCPU development
+machine the gain did not hold up in repeated runs (0.95–1.3× the steps of one vector env of
+16 on 2 threads; README, Performance); it is meant for machines with more cores.
 
 Row k of the sharded env is row k of the unsharded one: the same seed (``seed + k``), the same
 sub-environment code, each row's physics on its own model and data, so the results are bit for
