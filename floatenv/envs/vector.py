@@ -113,6 +113,8 @@ class PlatformVectorEnv(VectorEnv):
 
         self._priors = [FeedbackPrior(env, settings) for env in self.envs] if settings \
             else None
+        for twin in self._twins or []:  # a second call replaces the twins: free the old ones
+            twin.env.close()
         self._twins = [FeedbackTwin(self._make(), settings) for _ in self.envs] \
             if settings and settings.get("reward_baseline", "none") == "feedback" else None
 
