@@ -438,10 +438,30 @@ class Simulation:
 
     def _kinematics(self) -> None:
         """Positions and velocities of the accepted state (``mj_step`` leaves those of its last
-        integrator stage); no force is evaluated."""
-        mujoco.mj_kinematics(self.model, self.data)
-        mujoco.mj_comPos(self.model, self.data)
-        mujoco.mj_comVel(self.model, self.data)
+        integrator stage, and ``mujoco.batch`` none in this data), tendon lengths and
+        velocities included (the line tensions read them); no force is evaluated."""
+        m, d = self.model, self.data
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        mujoco.mj_comVel(m, d)
+        if m.ntendon:
+            mujoco.mj_tendon(m, d)  # lengths and the Jacobian ten_J
+            if mujoco.mj_isSparse(m):  # ten_J holds the non-zeros of the model's pattern
+                rows, cols = self._tendon_pattern()
+                d.ten_velocity[:] = np.bincount(rows, d.ten_J[:len(rows)] * d.qvel[cols],
+                                                minlength=m.ntendon)
+            else:
+                mujoco.mju_mulMatVec(d.ten_velocity, d.ten_J.reshape(m.ntendon, m.nv), d.qvel)
+
+    def _tendon_pattern(self) -> tuple[np.ndarray, np.ndarray]:
+        """Row and column of each non-zero of the sparse tendon Jacobian (built once)."""
+        if getattr(self, "_ten_pattern", None) is None:
+            m = self.model
+            rows = np.concatenate([np.full(n, t) for t, n in enumerate(m.ten_J_rownnz)])
+            cols = np.concatenate([m.ten_J_colind[a:a + n]
+                                   for a, n in zip(m.ten_J_rowadr, m.ten_J_rownnz, strict=True)])
+            self._ten_pattern = (rows.astype(np.intp), cols.astype(np.intp))
+        return self._ten_pattern
 
     def _history_layout(self) -> tuple[int, np.ndarray, np.ndarray, dict[str, slice]]:
         """The floatenv history sensors in ``data.history`` (built once): samples kept n, the

@@ -53,3 +53,21 @@ def test_bad_winch_limits(kwargs, name):
 def test_unknown_line(sim):
     with pytest.raises(ValueError, match="no tendon"):
         Winch("nope", 0.1, 1.0, 2.0).drive(sim.model, 0.0, 0.1)
+
+
+def test_line_tensions_are_those_of_the_accepted_state(sim):
+    """After a step the tendon lengths and rates are the accepted state's, not those of the
+    integrator's last stage: the same as a fresh evaluation of that state."""
+    import mujoco
+
+    sim.reset({"surge": 2.0, "pitch": 0.02})  # a free oscillation: the lines stretch and move
+    sim.step(7)
+    data = mujoco.MjData(sim.model)
+    data.qpos[:], data.qvel[:] = sim.data.qpos, sim.data.qvel
+    mujoco.mj_kinematics(sim.model, data)
+    mujoco.mj_comPos(sim.model, data)
+    mujoco.mj_tendon(sim.model, data)
+    np.testing.assert_array_equal(sim.data.ten_length, data.ten_length)
+    rate = data.ten_J.reshape(sim.model.ntendon, sim.model.nv) @ sim.data.qvel
+    np.testing.assert_allclose(sim.data.ten_velocity, rate, rtol=0, atol=1e-12)
+    assert np.any(np.abs(sim.data.ten_velocity) > 1e-6)  # the lines move: a real check

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import floatenv  # noqa: F401  (registers the ids)
-from floatenv.envs.scenarios import SPAR_HEAVEPLATE
+from floatenv.envs.scenarios import SPAR_HEAVEPLATE, SPAR_SCENARIO
 from floatenv.envs.vector import PlatformVectorEnv, SB3VecEnv
 
 ENV = "floatenv/SparBallast-v0"
@@ -58,6 +58,27 @@ def test_batch_equals_single_environments_through_autoreset():
         done = term | trunc
         ends += int(done.sum())
     assert ends >= n  # episodes ended and were reset
+    venv.close()
+
+
+def test_rows_observe_their_own_line_tensions():
+    """The tendon lines' tensions in a row's observation are its state's after the batch
+    stepped it, as in a single environment (the batch leaves the data's tendons alone)."""
+    taut = {"scenario": replace(SPAR_SCENARIO, episode_seconds=30.0, warmup_seconds=10.0),
+            "backend": "native"}  # the default spar: its lines are taut
+    venv = PlatformVectorEnv(ENV, 2, threads=2, **taut)
+    envs = [gym.make(ENV, **taut) for _ in range(2)]
+    venv.reset(seed=11)
+    for i, env in enumerate(envs):
+        env.reset(seed=11 + i)
+    actions = np.ones((2, 1), np.float32)
+    for _ in range(3):
+        venv.step(actions)
+        for i, env in enumerate(envs):
+            env.step(actions[i])
+            tension = venv.envs[i].sim.line_tensions()
+            assert np.all(tension > 0.0)
+            np.testing.assert_array_equal(tension, env.unwrapped.sim.line_tensions())
     venv.close()
 
 

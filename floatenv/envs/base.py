@@ -324,7 +324,10 @@ class PlatformEnv(gym.Env):
         self._t = 0
         self._pending: str | None = None  # a limit crossed in the warm-up ends the first step
         self._probe = np.zeros(2 * self.probe_samples)
+        self._probe_offsets = None  # sample times from now (control_dt fixed from here on)
+        self._probe_sea = self._probe_phase = None
         self._omega_ref = 2 * math.pi / float(np.mean(sc.ranges.tp))
+        self._obs_scale = None
         body = self.sim.body_id
         self._hub_body = None
         self._body = body
@@ -420,6 +423,16 @@ class PlatformEnv(gym.Env):
 
     # ------------------------------------------------------------------------- Gym API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        self.begin_reset(seed, options)
+        while steps := self.warmup_block_steps():
+            self.warmup_block(steps, self._physics(steps))
+        return self.end_reset()
+
+    def begin_reset(self, seed: int | None = None, options: dict | None = None) -> None:
+        """:meth:`reset` up to its warm-up: the options checked (ValueError names the
+        option), the episode drawn, the sea, actuators and simulation reset.  The vector env
+        then runs the warm-up blocks of all resetting rows together (:meth:`warmup_block`)
+        and ends with :meth:`end_reset`."""
         if seed is not None and not (isinstance(seed, (int, np.integer))
                                      and not isinstance(seed, bool) and 0 <= seed < 2**63):
             raise ValueError(f"seed must be None or an integer in [0, 2**63), got {seed!r}")
@@ -467,14 +480,24 @@ class PlatformEnv(gym.Env):
         self._n_samples = 0
         self._max_tension_ratio = 0.0
         self._pending = None
-        left = self.warmup_steps
-        while left > 0:  # in blocks of a control step: the filter sees every physics step
-            steps = min(left, self.substeps)
-            reason = self._physics(steps) or self._block_history(steps)[2]
-            if reason:  # a sea beyond the platform's limits: the first step ends the episode
-                self._pending = reason
-                break
-            left -= steps
+        self._warmup_left = self.warmup_steps
+
+    def warmup_block_steps(self) -> int:
+        """Physics steps of the next warm-up block, 0 once the warm-up is over: blocks of a
+        control step, so the tilt filter sees every physics step."""
+        return 0 if self._pending is not None else min(self._warmup_left, self.substeps)
+
+    def warmup_block(self, steps: int, diverged: str | None, history=None) -> None:
+        """Account for a warm-up block of ``steps`` physics steps just run (``diverged``
+        and ``history`` as for :meth:`end_step`): a sea beyond the platform's limits ends
+        the warm-up, and the episode at its first step."""
+        reason = diverged or self._block_history(steps, history)[2]
+        if reason:
+            self._pending = reason
+        self._warmup_left -= steps
+
+    def end_reset(self) -> tuple[np.ndarray, dict]:
+        """The first observation and the reset info, after the warm-up."""
         self._update_probe()
         return self._observation(), self._reset_info()
 
@@ -651,20 +674,24 @@ class PlatformEnv(gym.Env):
         sea = self.sim.sea
         if sea.n_components == 0:
             return np.zeros(len(times))
+        if self._probe_sea is not sea:  # the probe's phases θ₀ (origin) of this sea, once
+            self._probe_sea = sea
+            self._probe_phase = sea._spatial_phase(np.zeros(1), np.zeros(1))[0]
+        # SeaState.time_series(0, 0, times) with its phases kept
+        eta = np.cos(np.multiply.outer(times, sea.omega) + self._probe_phase) @ sea.amplitude
         if times.min() >= self.sim.ramp_time:  # after the start-up: factor 1
-            return sea.time_series(0.0, 0.0, times)
-        ramp = np.array([start_up(t, self.sim.ramp_time) for t in times])
-        return ramp * sea.time_series(0.0, 0.0, times)
+            return eta
+        return np.array([start_up(t, self.sim.ramp_time) for t in times]) * eta
 
     def _update_probe(self) -> None:
         """Wave probe at the origin: the last 8 samples over two control steps (and, with
         ``preview``, the next 8)."""
-        t = self.sim.data.time
-        k = self.probe_samples
-        spacing = 2 * self.control_dt / k
-        past = t - spacing * np.arange(k)[::-1]
-        future = t + spacing * (np.arange(k) + 1)
-        self._probe = self._probe_elevation(np.concatenate([past, future]))
+        if self._probe_offsets is None:  # t − s (k−1), …, t − s, t, t + s, …, t + k s
+            k = self.probe_samples
+            spacing = 2 * self.control_dt / k
+            self._probe_offsets = np.concatenate([-(spacing * np.arange(k)[::-1]),
+                                                  spacing * (np.arange(k) + 1)])
+        self._probe = self._probe_elevation(self.sim.data.time + self._probe_offsets)
 
     def observation_groups(self) -> dict[str, slice]:
         """The observation's parts by name, in order (the module docstring's layout):
@@ -682,8 +709,11 @@ class PlatformEnv(gym.Env):
         r = sc.ranges
         m = self.sim.motions() if motions is None else motions
         v = self.sim.velocities()
-        lin = max(sc.heave_ref, 1e-9)
-        scale = np.array([lin, lin, lin, sc.tilt_ref, sc.tilt_ref, sc.tilt_ref])
+        if self._obs_scale is None or self._obs_scale[0] is not sc:
+            lin = max(sc.heave_ref, 1e-9)
+            scale = np.array([lin, lin, lin, sc.tilt_ref, sc.tilt_ref, sc.tilt_ref])
+            self._obs_scale = (sc, scale, scale * self._omega_ref)
+        _, scale, rate_scale = self._obs_scale
         hs_ref = max(r.hs[1], 1e-9)
         k = self.probe_samples
         probe = self._probe[: 2 * k if self.preview else k] / hs_ref
@@ -691,10 +721,13 @@ class PlatformEnv(gym.Env):
         heading = self.episode.heading
         estimate = [self.current_hs() / hs_ref, self.episode.tp / r.tp[1],
                     self.current_wind() / wind_ref, math.cos(heading), math.sin(heading)]
-        obs = np.concatenate([m / scale, v / (scale * self._omega_ref),
+        obs = np.concatenate([m / scale, v / rate_scale,
                               self._tilt_filtered / sc.tilt_ref, probe, estimate,
                               self.actuators.observation(self)])
-        return np.clip(np.nan_to_num(obs, nan=0.0), -OBS_CLIP, OBS_CLIP).astype(np.float32)
+        # as np.clip(np.nan_to_num(obs, nan=0), ...): ±inf to the bounds, NaN to 0
+        np.clip(obs, -OBS_CLIP, OBS_CLIP, out=obs)
+        obs[np.isnan(obs)] = 0.0
+        return obs.astype(np.float32)
 
     # ------------------------------------------------------------------------------ state
     _EPISODE_FIELDS = ("episode", "episode_seed", "_t", "_last_hs", "_tilt_filtered",

@@ -128,7 +128,7 @@ class LoadedPlatformEnv(PlatformEnv):
         _no_wind_force(merged)
         super().set_sea_state(sea_state, **values)
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
+    def begin_reset(self, seed: int | None = None, options: dict | None = None) -> None:
         options = dict(options or {})
         if "drift" in options:
             raise ValueError("option drift: the v1 environments carry their own time-varying "
@@ -137,7 +137,7 @@ class LoadedPlatformEnv(PlatformEnv):
         self._loading_given = check_loading_options(loading, self.duration)
         if "sea_state" in options:
             _no_wind_force(check_sea_values(options["sea_state"]))
-        return super().reset(seed=seed, options=options)
+        super().begin_reset(seed, options)
 
     # ---------------------------------------------------------------------------- draws
     def _draw_episode(self, rng: np.random.Generator, given: dict[str, float]) -> EpisodeSea:

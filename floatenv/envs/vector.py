@@ -118,12 +118,46 @@ class PlatformVectorEnv(VectorEnv):
         self._twins = [FeedbackTwin(self._make(), settings) for _ in self.envs] \
             if settings and settings.get("reward_baseline", "none") == "feedback" else None
 
-    def _reset_row(self, i: int, seed: int | None = None, options: dict | None = None):
-        """Reset row ``i`` (and its feedback twin on the same episode)."""
-        out = self.envs[i].reset(seed=seed, options=options)
-        if self._twins is not None:
+    def _reset_rows(self, rows: list[int], seeds: list | None = None,
+                    options: dict | None = None) -> list[tuple[np.ndarray, dict]]:
+        """Reset the sub-environments ``rows`` (and their feedback twins on the same
+        episodes), their warm-ups run together on the batch; (observation, info) of each.
+        A reset that raises (a bad option) leaves the rows before it reset, as one by one."""
+        seeds = seeds if seeds is not None else [None] * len(rows)
+        begun, error = [], None
+        for i, seed in zip(rows, seeds, strict=True):
+            try:
+                self.envs[i].begin_reset(seed, options)
+            except Exception as err:  # noqa: BLE001 (re-raised below, once the rest is done)
+                error = err
+                break
+            begun.append(i)
+        self._warm_up(begun)
+        out = [self.envs[i].end_reset() for i in begun]
+        for i in begun if self._twins is not None else ():
             self._twins[i].reset(self.envs[i].episode_seed, options)
+        if error is not None:
+            raise error
         return out
+
+    def _warm_up(self, rows: list[int]) -> None:
+        """The warm-up blocks of the resetting ``rows``, each block's physics of all of them
+        in one batch call (:meth:`PlatformEnv.warmup_block <floatenv.envs.base.PlatformEnv.
+        warmup_block>`)."""
+        while True:
+            blocks: dict[int, list[int]] = {}  # rows by the length of their next block
+            for i in rows:
+                if steps := self.envs[i].warmup_block_steps():
+                    blocks.setdefault(steps, []).append(i)
+            if not blocks:
+                return
+            for steps, ids in blocks.items():
+                diverged = self._physics(ids, steps)
+                clean = [i for i in ids if i not in diverged]
+                found = dict(zip(clean, histories([self.envs[i].sim for i in clean], steps),
+                                 strict=True)) if clean else {}
+                for i in ids:
+                    self.envs[i].warmup_block(steps, diverged.get(i), found.get(i))
 
     def observation_index(self, kind: str) -> np.ndarray | None:
         """The observation entries a residual policy of ``kind`` sees
@@ -138,8 +172,8 @@ class PlatformVectorEnv(VectorEnv):
         seeds = row_seeds(seed, self.num_envs)
         infos: dict = {}
         observations = []
-        for i, s in enumerate(seeds):
-            obs, info = self._reset_row(i, s, options)
+        for i, (obs, info) in enumerate(self._reset_rows(list(range(self.num_envs)), seeds,
+                                                         options)):
             observations.append(obs)
             infos = self._add_info(infos, info, i)
         self._done[:] = False
@@ -156,8 +190,9 @@ class PlatformVectorEnv(VectorEnv):
         infos: dict = {}
         reasons: list = [None] * n
         resetting = self._done.copy() if not self._same_step else np.zeros(n, bool)
-        for i in np.flatnonzero(resetting):
-            observations[i], info = self._reset_row(i)
+        ids = [int(i) for i in np.flatnonzero(resetting)]
+        for i, (obs, info) in zip(ids, self._reset_rows(ids), strict=True):
+            observations[i] = obs
             infos = self._add_info(infos, info, i)
         stepping = [i for i in range(n) if not resetting[i]]
         priors = self._priors
@@ -173,30 +208,34 @@ class PlatformVectorEnv(VectorEnv):
         blocks = dict(zip(running, histories([self.envs[i].sim for i in running],
                                              self.envs[0].substeps), strict=True)) \
             if running else {}
+        ends: dict[int, dict] = {}
         for i in stepping:
-            obs, rewards[i], terminated[i], truncated[i], info = self.envs[i].end_step(
-                reasons[i], diverged.get(i), blocks.get(i))
+            observations[i], rewards[i], terminated[i], truncated[i], ends[i] = \
+                self.envs[i].end_step(reasons[i], diverged.get(i), blocks.get(i))
             if priors is not None and priors[i].penalty:  # training only (prior.py)
                 rewards[i] -= priors[i].last_penalty
             if self._twins is not None:  # training only: the twin's reward (prior.py)
                 rewards[i] -= self._twins[i].step()
-            if self._same_step and (terminated[i] or truncated[i]):
-                info = dict(info, final_obs=obs)
-                obs, reset_info = self._reset_row(i)
+        ended = [i for i in stepping if self._same_step and (terminated[i] or truncated[i])]
+        restarts = dict(zip(ended, self._reset_rows(ended), strict=True))
+        for i in stepping:
+            info = ends[i]
+            if i in restarts:
+                info = dict(info, final_obs=observations[i])
+                observations[i], reset_info = restarts[i]
                 info["final_info"] = dict(reset_info)
-            observations[i] = obs
             infos = self._add_info(infos, info, i)
         self._done = terminated | truncated
         return (concatenate(self.single_observation_space, observations, self._obs).copy(),
                 rewards, terminated, truncated, infos)
 
-    def _physics(self, ids: list[int]) -> dict[int, str]:
-        """One control step of physics for the sub-environments ``ids``, on the batch's
-        threads; the reason of those that diverged."""
+    def _physics(self, ids: list[int], steps: int | None = None) -> dict[int, str]:
+        """``steps`` physics steps (default a control step) for the sub-environments
+        ``ids``, on the batch's threads; the reason of those that diverged."""
         if not ids:
             return {}
         batch, state = self._batch, self._batch.state
-        steps = self.envs[ids[0]].substeps
+        steps = self.envs[ids[0]].substeps if steps is None else steps
         for i in ids:
             sim = self.envs[i].sim
             mujoco.mj_getState(sim.model, sim.data, state[i], _STATE)
