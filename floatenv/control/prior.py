@@ -185,22 +185,13 @@ def with_residual(prior: np.ndarray, residual: np.ndarray) -> np.ndarray:
 
 class FeedbackTwin:
     """The feedback controller alone on a copy of a training environment, kept on the
-    agent's episode (module docstring, ``reward_baseline``): :meth:`reset` with the agent's
-    episode seed after each of its resets, :meth:`step` once per agent step (its reward; 0
-    once the twin's episode has ended before the agent's)."""
+    agent's episode (module docstring, ``reward_baseline``).  The vector env steps the twins
+    as rows of its batch beside their agents (:class:`~floatenv.envs.vector.
+    PlatformVectorEnv`): it resets each with its agent's episode seed and steps it by
+    :attr:`prior` while :attr:`running` (its reward counts 0 once its episode has ended
+    before the agent's)."""
 
     def __init__(self, env, settings: dict) -> None:
         self.env = env
         self.prior = FeedbackPrior(env, settings)
         self.running = False
-
-    def reset(self, episode_seed: int, options: dict | None = None) -> None:
-        self.env.reset(seed=int(episode_seed), options=options)
-        self.running = True
-
-    def step(self) -> float:
-        if not self.running:
-            return 0.0
-        _, reward, terminated, truncated, _ = self.env.step(self.prior())
-        self.running = not (terminated or truncated)
-        return float(reward)

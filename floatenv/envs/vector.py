@@ -95,13 +95,19 @@ class PlatformVectorEnv(VectorEnv):
         self.single_action_space = first.action_space
         self.observation_space = batch_space(first.observation_space, self.num_envs)
         self.action_space = batch_space(first.action_space, self.num_envs)
-        self._batch = mj_batch.Batch(first.sim.model, self.num_envs, nthread=self.threads,
-                                         persistent=True)
-        self._batch.set_models([env.sim.model for env in self.envs])
         self._done = np.zeros(self.num_envs, bool)
         self._obs = create_empty_array(self.single_observation_space, self.num_envs)
         self._priors = None
         self._twins = None
+        self._set_rows()
+
+    def _set_rows(self) -> None:
+        """The batch's rows: the sub-environments, then their feedback twins (row
+        ``num_envs + i`` is row i's twin), each simulation on its own model."""
+        self._rows = self.envs + [twin.env for twin in self._twins or []]
+        self._batch = mj_batch.Batch(self._rows[0].sim.model, len(self._rows),
+                                     nthread=self.threads, persistent=True)
+        self._batch.set_models([env.sim.model for env in self._rows])
 
     def set_prior(self, settings: dict | None) -> None:
         """From now on the actions are residuals on each sub-environment's feedback controller
@@ -117,6 +123,7 @@ class PlatformVectorEnv(VectorEnv):
             twin.env.close()
         self._twins = [FeedbackTwin(self._make(), settings) for _ in self.envs] \
             if settings and settings.get("reward_baseline", "none") == "feedback" else None
+        self._set_rows()
 
     def _reset_rows(self, rows: list[int], seeds: list | None = None,
                     options: dict | None = None) -> list[tuple[np.ndarray, dict]]:
@@ -132,32 +139,36 @@ class PlatformVectorEnv(VectorEnv):
                 error = err
                 break
             begun.append(i)
-        self._warm_up(begun)
+        twins = [self.num_envs + i for i in begun] if self._twins is not None else []
+        for i in begun if twins else ():  # the twin on the agent's episode (same seed)
+            self._twins[i].env.begin_reset(self.envs[i].episode_seed, options)
+        self._warm_up(begun + twins)
         out = [self.envs[i].end_reset() for i in begun]
-        for i in begun if self._twins is not None else ():
-            self._twins[i].reset(self.envs[i].episode_seed, options)
+        for i in begun if twins else ():
+            self._twins[i].env.end_reset()
+            self._twins[i].running = True
         if error is not None:
             raise error
         return out
 
     def _warm_up(self, rows: list[int]) -> None:
-        """The warm-up blocks of the resetting ``rows``, each block's physics of all of them
-        in one batch call (:meth:`PlatformEnv.warmup_block <floatenv.envs.base.PlatformEnv.
+        """The warm-up blocks of the resetting batch ``rows``, each block's physics of all of
+        them in one batch call (:meth:`PlatformEnv.warmup_block <floatenv.envs.base.PlatformEnv.
         warmup_block>`)."""
         while True:
             blocks: dict[int, list[int]] = {}  # rows by the length of their next block
             for i in rows:
-                if steps := self.envs[i].warmup_block_steps():
+                if steps := self._rows[i].warmup_block_steps():
                     blocks.setdefault(steps, []).append(i)
             if not blocks:
                 return
             for steps, ids in blocks.items():
                 diverged = self._physics(ids, steps)
                 clean = [i for i in ids if i not in diverged]
-                found = dict(zip(clean, histories([self.envs[i].sim for i in clean], steps),
+                found = dict(zip(clean, histories([self._rows[i].sim for i in clean], steps),
                                  strict=True)) if clean else {}
                 for i in ids:
-                    self.envs[i].warmup_block(steps, diverged.get(i), found.get(i))
+                    self._rows[i].warmup_block(steps, diverged.get(i), found.get(i))
 
     def observation_index(self, kind: str) -> np.ndarray | None:
         """The observation entries a residual policy of ``kind`` sees
@@ -188,7 +199,7 @@ class PlatformVectorEnv(VectorEnv):
         truncated = np.zeros(n, bool)
         observations: list = [None] * n
         infos: dict = {}
-        reasons: list = [None] * n
+        reasons: list = [None] * len(self._rows)  # the twins after the rows
         resetting = self._done.copy() if not self._same_step else np.zeros(n, bool)
         ids = [int(i) for i in np.flatnonzero(resetting)]
         for i, (obs, info) in zip(ids, self._reset_rows(ids), strict=True):
@@ -202,10 +213,13 @@ class PlatformVectorEnv(VectorEnv):
                 actions[i] = priors[i].command(actions[i])
         for i in stepping:  # the actions' control-step work (ValueError names a bad action)
             reasons[i] = self.envs[i].begin_step(actions[i])
-        running = [i for i in stepping if reasons[i] is None]
+        twins = [n + i for i in stepping if self._twins[i].running] if self._twins else []
+        for k in twins:  # training only: each twin under the feedback alone (prior.py)
+            reasons[k] = self._rows[k].begin_step(self._twins[k - n].prior())
+        running = [k for k in stepping + twins if reasons[k] is None]
         diverged = self._physics(running)
         # the block histories of all rows in one pass (floatenv.simulation.histories)
-        blocks = dict(zip(running, histories([self.envs[i].sim for i in running],
+        blocks = dict(zip(running, histories([self._rows[k].sim for k in running],
                                              self.envs[0].substeps), strict=True)) \
             if running else {}
         ends: dict[int, dict] = {}
@@ -214,8 +228,11 @@ class PlatformVectorEnv(VectorEnv):
                 self.envs[i].end_step(reasons[i], diverged.get(i), blocks.get(i))
             if priors is not None and priors[i].penalty:  # training only (prior.py)
                 rewards[i] -= priors[i].last_penalty
-            if self._twins is not None:  # training only: the twin's reward (prior.py)
-                rewards[i] -= self._twins[i].step()
+        for k in twins:  # the twin's reward comes off its agent's
+            _, reward, twin_end, twin_cut, _ = self._rows[k].end_step(
+                reasons[k], diverged.get(k), blocks.get(k))
+            rewards[k - n] -= reward
+            self._twins[k - n].running = not (twin_end or twin_cut)
         ended = [i for i in stepping if self._same_step and (terminated[i] or truncated[i])]
         restarts = dict(zip(ended, self._reset_rows(ended), strict=True))
         for i in stepping:
@@ -235,11 +252,11 @@ class PlatformVectorEnv(VectorEnv):
         if not ids:
             return {}
         batch, state = self._batch, self._batch.state
-        steps = self.envs[ids[0]].substeps if steps is None else steps
+        steps = self._rows[ids[0]].substeps if steps is None else steps
         for i in ids:
-            sim = self.envs[i].sim
+            sim = self._rows[i].sim
             mujoco.mj_getState(sim.model, sim.data, state[i], _STATE)
-        self._batch.set_models([env.sim.model for env in self.envs])  # masses may have moved
+        self._batch.set_models([env.sim.model for env in self._rows])  # masses may have moved
         bad = slice(int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQACC)
                     + 1)
         warnings = batch.warning[:, bad, 1].sum(axis=1).copy()
@@ -253,7 +270,7 @@ class PlatformVectorEnv(VectorEnv):
                                                   != warnings)}
         out: dict[int, str] = {}
         for i in ids:
-            env = self.envs[i]
+            env = self._rows[i]
             if i in failed:
                 out[i] = "diverged"
                 continue
@@ -296,7 +313,7 @@ class PlatformVectorEnv(VectorEnv):
             setattr(env, name, value)
 
     def close_extras(self, **kwargs: Any) -> None:
-        for env in self.envs + [t.env for t in self._twins or []]:
+        for env in self._rows:
             env.close()
 
 
