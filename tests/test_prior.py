@@ -302,3 +302,25 @@ def test_feedback_twin_baseline_cancels_the_episode(mode):
     assert ends >= 1 and np.any(r_plain != 0.0)
     for v in (paired, plain, alone):
         v.close()
+
+
+def test_twins_follow_settings_made_after_construction():
+    """A start state or pinned sea set through env_method / set_attr after set_prior reaches
+    the twins: the zero-residual row stays its own twin (every reward exactly 0)."""
+    from floatenv.envs.vector import PlatformVectorEnv
+
+    venv = PlatformVectorEnv(ENV, 2, 1, "same_step", scenario=FAST)
+    venv.set_prior({**SETTINGS, "reward_baseline": "feedback"})
+    start = venv.envs[0].actuators.static_state(np.array([0.3]), 0.0)  # water moved
+    venv.call_at("set_start_state", [0, 1], start)
+    venv.call_at("set_sea_state", [0], {"hs": 0.2, "tp": 2.0})
+    venv.set_attr("min_command", 0.1)
+    for i in range(2):
+        twin = venv._twins[i].env
+        np.testing.assert_array_equal(twin.start_state, venv.envs[i].start_state)
+        assert twin.min_command == 0.1 and twin._pinned == venv.envs[i]._pinned
+    venv.reset(seed=5)
+    for _ in range(venv.envs[0].n_steps + 2):  # through an episode end
+        rewards = venv.step(np.zeros((2, 1), np.float32))[1]
+        np.testing.assert_array_equal(rewards, 0.0)
+    venv.close()

@@ -399,6 +399,17 @@ class PlatformEnv(gym.Env):
         """The actuator state episodes start from (None: the nominal design)."""
         return None if self._start_state is None else self._start_state.copy()
 
+    # what the setters, set_attr and reset options change for the following episodes
+    SETTING_FIELDS = ("_pinned", "drift", "_start_state", "calm_fraction", "calm_weight",
+                      "min_command")
+
+    def copy_settings(self, other: PlatformEnv) -> None:
+        """Take ``other``'s settings of the following episodes (:attr:`SETTING_FIELDS`: the
+        pinned sea state, drift, start state, calm episodes, min_command), as a feedback
+        twin keeps its agent's (:mod:`floatenv.control.prior`)."""
+        for name in self.SETTING_FIELDS:
+            setattr(self, name, copy.deepcopy(getattr(other, name)))
+
     def set_min_command(self, min_command: float) -> None:
         """Smallest |action| [-] that runs a pump or winch, in [0, 0.5] (``env_method``-usable)."""
         self.min_command = _number_in("min_command", min_command, 0.0, 0.5)

@@ -7,8 +7,10 @@ wind, tanks or winches, episode and random generator — whose control-step work
 actuators, costs, observation) runs in Python as for a single environment, while the physics of
 all of them (the control step's physics steps, hydrodynamics in the native plugin) runs in one
 ``mujoco.batch`` call on ``threads`` threads, each simulation on its own model (the ballast
-moves each platform's mass).  A batch row is the simulation's whole state, so the results are
-bit for bit those of N single environments with the same seeds and actions.
+moves each platform's mass).  So do the warm-ups of the rows that reset together, and the
+feedback twins of a ``reward_baseline: feedback`` training (:mod:`floatenv.control.prior`),
+rows of the same batch.  A batch row is the simulation's whole state, so the results are bit
+for bit those of N single environments with the same seeds and actions.
 
 Autoreset follows Gymnasium 1.x: ``"next_step"`` (the default: the step after an episode
 ended resets that sub-environment, returns its first observation, reward 0 and ignores its
@@ -123,7 +125,14 @@ class PlatformVectorEnv(VectorEnv):
             twin.env.close()
         self._twins = [FeedbackTwin(self._make(), settings) for _ in self.envs] \
             if settings and settings.get("reward_baseline", "none") == "feedback" else None
+        self._sync_twins(range(self.num_envs))
         self._set_rows()
+
+    def _sync_twins(self, indices) -> None:
+        """The twins of rows ``indices`` take their agents' episode settings (a start state,
+        pinned sea... set after construction, through ``env_method`` or ``set_attr``)."""
+        for i in indices if self._twins is not None else ():
+            self._twins[i].env.copy_settings(self.envs[i])
 
     def _reset_rows(self, rows: list[int], seeds: list | None = None,
                     options: dict | None = None) -> list[tuple[np.ndarray, dict]]:
@@ -293,24 +302,29 @@ class PlatformVectorEnv(VectorEnv):
 
     def call_at(self, name: str, indices, *args: Any, **kwargs: Any) -> list:
         """:meth:`call` on the sub-environments ``indices`` only."""
+        indices = list(indices)
         out = []
         for i in indices:
             attr = getattr(self.envs[i], name)
             out.append(attr(*args, **kwargs) if callable(attr) else attr)
+        self._sync_twins(indices)
         return out
 
     def get_attr_at(self, name: str, indices) -> list:
         return [getattr(self.envs[i], name) for i in indices]
 
     def set_attr_at(self, name: str, value: Any, indices) -> None:
+        indices = list(indices)
         for i in indices:
             setattr(self.envs[i], name, value)
+        self._sync_twins(indices)
 
     def set_attr(self, name: str, values: Any) -> None:
         if not isinstance(values, (list, tuple)):
             values = [values] * self.num_envs
         for env, value in zip(self.envs, values, strict=True):
             setattr(env, name, value)
+        self._sync_twins(range(self.num_envs))
 
     def close_extras(self, **kwargs: Any) -> None:
         for env in self._rows:
