@@ -32,7 +32,7 @@ from gymnasium.vector.utils import batch_space
 
 from floatenv.envs import check_env_id
 from floatenv.envs.base import checked_action
-from floatenv.envs.vector import _count, action_batch, check_autoreset, row_seeds
+from floatenv.envs.vector import RowAccess, _count, action_batch, check_autoreset, row_seeds
 
 
 def shard_sizes(num_envs: int, workers: int) -> list[int]:
@@ -41,7 +41,7 @@ def shard_sizes(num_envs: int, workers: int) -> list[int]:
     return [base + (1 if k < extra else 0) for k in range(workers)]
 
 
-class ShardedVectorEnv(VectorEnv):
+class ShardedVectorEnv(RowAccess, VectorEnv):
     """``num_envs`` platform environments of ``env_id`` in ``workers`` processes, ``threads``
     threads in all (at least one per shard); see the module docstring."""
 
@@ -55,11 +55,11 @@ class ShardedVectorEnv(VectorEnv):
         self.workers = _count("workers", workers, 1, self.num_envs)
         self.metadata = check_autoreset(autoreset_mode)
         # one local environment for the spaces and the observation's layout (never stepped)
-        self._probe = gym.make(env_id, disable_env_checker=True, **env_kwargs).unwrapped
-        self.spec = self._probe.spec
+        self.template = gym.make(env_id, disable_env_checker=True, **env_kwargs).unwrapped
+        self.spec = self.template.spec
         self.render_mode = None
-        self.single_observation_space = self._probe.observation_space
-        self.single_action_space = self._probe.action_space
+        self.single_observation_space = self.template.observation_space
+        self.single_action_space = self.template.action_space
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.sizes = shard_sizes(self.num_envs, self.workers)
@@ -107,26 +107,6 @@ class ShardedVectorEnv(VectorEnv):
         """:meth:`PlatformVectorEnv.set_prior <floatenv.envs.vector.PlatformVectorEnv.set_prior>`
         in every shard."""
         self._broadcast("set_prior", settings)
-
-    def observation_index(self, kind: str) -> np.ndarray | None:
-        from floatenv.control.prior import observation_index
-
-        return observation_index(self._probe, kind)
-
-    def call(self, name: str, *args: Any, **kwargs: Any) -> tuple:
-        return tuple(self.call_at(name, range(self.num_envs), *args, **kwargs))
-
-    def get_attr(self, name: str) -> tuple:
-        return tuple(self.get_attr_at(name, range(self.num_envs)))
-
-    def set_attr(self, name: str, values: Any) -> None:
-        if not isinstance(values, (list, tuple)):
-            values = [values] * self.num_envs
-        if len(values) != self.num_envs:
-            raise ValueError(f"set_attr needs one value per sub-environment ({self.num_envs}), "
-                             f"got {len(values)}")
-        for i, value in enumerate(values):
-            self.set_attr_at(name, value, [i])
 
     def call_at(self, name: str, indices, *args: Any, **kwargs: Any) -> list:
         return self._at("call_at", indices, name, args, kwargs)
@@ -194,7 +174,7 @@ class ShardedVectorEnv(VectorEnv):
             proc.join(timeout=10)
             if proc.is_alive():
                 proc.terminate()
-        self._probe.close()
+        self.template.close()
 
 
 def _serve(pipe: Connection, env_id: str, size: int, threads: int, autoreset_mode: str,

@@ -76,7 +76,39 @@ def row_seeds(seed, num_envs: int) -> list[int | None]:
     return seeds
 
 
-class PlatformVectorEnv(VectorEnv):
+class RowAccess:
+    """``call``, ``get_attr``, ``set_attr`` and ``observation_index`` of a floatenv vector env
+    over its ``call_at``, ``get_attr_at`` and ``set_attr_at`` of some rows, and its
+    :attr:`template` sub-environment."""
+
+    num_envs: int
+    template: Any  # a sub-environment made alike (the observation's layout)
+
+    def call(self, name: str, *args: Any, **kwargs: Any) -> tuple:
+        """Call a method (or read an attribute) of every sub-environment."""
+        return tuple(self.call_at(name, range(self.num_envs), *args, **kwargs))
+
+    def get_attr(self, name: str) -> tuple:
+        return tuple(self.get_attr_at(name, range(self.num_envs)))
+
+    def set_attr(self, name: str, values: Any) -> None:
+        if not isinstance(values, (list, tuple)):
+            values = [values] * self.num_envs
+        if len(values) != self.num_envs:
+            raise ValueError(f"set_attr needs one value per sub-environment ({self.num_envs}), "
+                             f"got {len(values)}")
+        for i, value in enumerate(values):
+            self.set_attr_at(name, value, [i])
+
+    def observation_index(self, kind: str) -> np.ndarray | None:
+        """The observation entries a residual policy of ``kind`` sees
+        (:func:`floatenv.control.prior.observation_index`)."""
+        from floatenv.control.prior import observation_index
+
+        return observation_index(self.template, kind)
+
+
+class PlatformVectorEnv(RowAccess, VectorEnv):
     """``num_envs`` platform environments of ``env_id`` on ``threads`` threads (see the module
     docstring); ``env_kwargs`` go to every sub-environment."""
 
@@ -90,7 +122,7 @@ class PlatformVectorEnv(VectorEnv):
         self._same_step = autoreset_mode == "same_step"
         self._make = lambda: gym.make(env_id, disable_env_checker=True, **env_kwargs).unwrapped
         self.envs = [self._make() for _ in range(self.num_envs)]
-        first = self.envs[0]
+        first = self.template = self.envs[0]
         self.spec = first.spec
         self.render_mode = None
         self.single_observation_space = first.observation_space
@@ -178,13 +210,6 @@ class PlatformVectorEnv(VectorEnv):
                                  strict=True)) if clean else {}
                 for i in ids:
                     self._rows[i].warmup_block(steps, diverged.get(i), found.get(i))
-
-    def observation_index(self, kind: str) -> np.ndarray | None:
-        """The observation entries a residual policy of ``kind`` sees
-        (:func:`floatenv.control.prior.observation_index`)."""
-        from floatenv.control.prior import observation_index
-
-        return observation_index(self.envs[0], kind)
 
     # --------------------------------------------------------------------------- Gym API
     def reset(self, *, seed: int | list[int | None] | None = None,
@@ -293,13 +318,6 @@ class PlatformVectorEnv(VectorEnv):
         return out
 
     # ------------------------------------------------------------------------- helpers
-    def call(self, name: str, *args: Any, **kwargs: Any) -> tuple:
-        """Call a method (or read an attribute) of every sub-environment."""
-        return tuple(self.call_at(name, range(self.num_envs), *args, **kwargs))
-
-    def get_attr(self, name: str) -> tuple:
-        return tuple(self.get_attr_at(name, range(self.num_envs)))
-
     def call_at(self, name: str, indices, *args: Any, **kwargs: Any) -> list:
         """:meth:`call` on the sub-environments ``indices`` only."""
         indices = list(indices)
@@ -318,13 +336,6 @@ class PlatformVectorEnv(VectorEnv):
         for i in indices:
             setattr(self.envs[i], name, value)
         self._sync_twins(indices)
-
-    def set_attr(self, name: str, values: Any) -> None:
-        if not isinstance(values, (list, tuple)):
-            values = [values] * self.num_envs
-        for env, value in zip(self.envs, values, strict=True):
-            setattr(env, name, value)
-        self._sync_twins(range(self.num_envs))
 
     def close_extras(self, **kwargs: Any) -> None:
         for env in self._rows:
