@@ -512,6 +512,31 @@ class Simulation:
         oldest first, each at the start of its step (see :class:`History`)."""
         return histories([self], self._args[-1] if last is None else last)[0]
 
+    def _native_history(self, last: int) -> History:
+        """:meth:`history` by the native library (``floatenv_block_history``, the same
+        arithmetic as the reference :func:`histories` ``(..., reference=True)``, bit for
+        bit): one call instead of some forty array operations."""
+        if getattr(self, "_native_ids", None) is None:  # the sensors and lines, once
+            m, lines = self.model, self.built.lines
+            names = ["floatenv/body_pos", "floatenv/body_quat",
+                     *(f"floatenv/tendon_length/{k}" for k in lines),
+                     *(f"floatenv/tendon_velocity/{k}" for k in lines)]
+            ids = (np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, name)
+                             for name in names], np.int32),
+                   np.array(self.line_ids, np.int32).reshape(-1))
+            self._native_ids = (*ids, ids[0].ctypes.data, ids[1].ctypes.data)
+        _, _, sensors, tendons = self._native_ids
+        frame = np.concatenate([self.motion_point, self._ref_point, self._ref_quat])
+        n_lines = len(self.built.lines)
+        out = np.empty((last, 7 + n_lines))
+        code = native.load().floatenv_block_history(
+            self.model._address, self.data._address, sensors, tendons, n_lines, int(last),
+            frame.ctypes.data, out.ctypes.data)
+        if code:
+            self._history_table(last)  # raises what the reference raises
+            raise RuntimeError(f"floatenv_block_history failed ({code})")
+        return History(out[:, 0], out[:, 1:7], out[:, 7:])
+
     def check_state(self) -> None:
         """Raise :class:`SimulationDiverged` if the state is non-finite or runs away (MuJoCo
         resets a data whose position, velocity or acceleration became non-finite, with a
@@ -647,11 +672,16 @@ class Simulation:
             self._closed = True
 
 
-def histories(sims: Sequence[Simulation], last: int) -> list[History]:
+def histories(sims: Sequence[Simulation], last: int, reference: bool = False
+              ) -> list[History]:
     """:meth:`Simulation.history` of several simulations of one model layout (the rows of a
-    vector environment) in one pass: a gather per simulation, then the rotations and tendon
-    tensions of all rows together, element-wise, so each result equals, bit for bit, that
-    simulation's own ``history(last)``."""
+    vector environment): by the native library, one call per simulation, or with
+    ``reference`` (the definition, kept for the comparison tests) in one numpy pass — a
+    gather per simulation, then the rotations and tendon tensions of all rows together,
+    element-wise, so each result equals, bit for bit, that simulation's own
+    ``history(last)``."""
+    if not reference:
+        return [sim._native_history(last) for sim in sims]
     tables = [sim._history_table(last) for sim in sims]
     col = tables[0][1]
     table = np.concatenate([t for t, _ in tables]) if len(sims) > 1 else tables[0][0]

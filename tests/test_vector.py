@@ -162,24 +162,46 @@ def test_vector_rows_run_the_native_plugin():
     venv.close()
 
 
-def test_histories_of_many_rows_equal_each_simulations_own():
-    """floatenv.simulation.histories (the vector env's one pass over all rows) gives each
-    simulation's own history bit for bit, with different equilibria and winch lengths."""
+@pytest.mark.parametrize("env_id", ["floatenv/SparTension-v0", "floatenv/SemiBallast-v1"])
+def test_histories_of_many_rows_equal_each_simulations_own(env_id):
+    """floatenv.simulation.histories gives each simulation's own history bit for bit, with
+    different equilibria, winch lengths and tanks: the native block history, and the numpy
+    reference in one pass over all rows, the same numbers (tendon lines; catenary lines:
+    none in the history)."""
     from floatenv.simulation import histories
 
-    envs = [gym.make("floatenv/SparTension-v0").unwrapped for _ in range(3)]
+    envs = [gym.make(env_id).unwrapped for _ in range(3)]
     for k, env in enumerate(envs):
         env.reset(seed=20 + k)
         for _ in range(3):
             env.step(np.full(env.action_space.shape, 0.3 * (k - 1), np.float32))
-    together = histories([env.sim for env in envs], envs[0].substeps)
-    for env, h in zip(envs, together, strict=True):
-        alone = env.sim.history(env.substeps)
-        for a, b in ((h.time, alone.time), (h.motions, alone.motions),
-                     (h.tendon_tension, alone.tendon_tension)):
-            np.testing.assert_array_equal(a, b)
-    assert together[0].tendon_tension.shape == (envs[0].substeps, 3)
-    assert not np.array_equal(together[0].motions, together[2].motions)
+    sims, n = [env.sim for env in envs], envs[0].substeps
+    for together in (histories(sims, n), histories(sims, n, reference=True)):
+        for sim, h in zip(sims, together, strict=True):
+            alone = sim.history(n)
+            for a, b in ((h.time, alone.time), (h.motions, alone.motions),
+                         (h.tendon_tension, alone.tendon_tension)):
+                np.testing.assert_array_equal(a, b)
+        assert together[0].tendon_tension.shape == (n, len(sims[0].built.lines))
+        assert not np.array_equal(together[0].motions, together[2].motions)
+        assert np.abs(together[0].motions[:, 3:]).max() > 1e-4  # the rotations are exercised
+    assert np.all(histories(sims, n)[1].tendon_tension >= 0.0)
+
+
+def test_native_history_refuses_what_the_reference_refuses():
+    from floatenv.models import build
+    from floatenv.simulation import Simulation
+
+    sim = Simulation(build("spar_heaveplate"), history=4)
+    sim.step(6)
+    for last in (0, 5):
+        with pytest.raises(ValueError, match=r"last must be in \[1, 4\]"):
+            sim.history(last)
+    sim.close()
+    bare = Simulation(build("spar_heaveplate"))
+    with pytest.raises(ValueError, match="keeps no history"):
+        bare.history(1)
+    bare.close()
 
 
 def test_rotation_vectors_per_row_reference():

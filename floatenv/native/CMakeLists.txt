@@ -42,6 +42,9 @@ target_link_libraries(floatenv_hydro PRIVATE "${MUJOCO_LIBRARY}")
 # -fopenmp-simd: `#pragma omp simd` vectorises the wave sums (no OpenMP runtime is used)
 target_compile_options(floatenv_hydro PRIVATE -O2 -fopenmp-simd -Wall -Wextra
                        -Wno-unused-parameter)
+# the block history repeats floatenv/simulation.py's arithmetic operation by operation (bit for
+# bit): no fused multiply-adds there
+set_source_files_properties(src/history.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(floatenv_hydro PROPERTIES PREFIX "lib" OUTPUT_NAME floatenv_hydro)
 
 install(TARGETS floatenv_hydro LIBRARY DESTINATION floatenv/native RUNTIME DESTINATION floatenv/native)

@@ -12,6 +12,11 @@ inside the plugin's passive-force callback:
 * ``"python"`` — the plugin calls back into Python (:func:`bind`), which runs the reference
   terms of :mod:`floatenv.forcemodel` on the same model and the same ``plugin_state``.
 
+The library also reads a control step's block of physics steps back from MuJoCo's sensor
+history (``floatenv_block_history``: :meth:`Simulation.history
+<floatenv.simulation.Simulation.history>`), the same arithmetic as the numpy reference
+:func:`floatenv.simulation.histories` (``reference=True``), bit for bit.
+
 There is no process-wide Python callback: compiling models, other simulations and other
 threads are unaffected, and a data that no Simulation owns (a raw copy of a Python-backend
 data) gets a clear error instead of zero forces.
@@ -82,6 +87,14 @@ def load() -> ctypes.CDLL:
         lib.floatenv_set_mode.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
         lib.floatenv_get_mode.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
         lib.floatenv_set_host.argtypes = [_HOST_FN]
+        try:
+            block_history = lib.floatenv_block_history
+        except AttributeError:  # a library built from older sources
+            raise NativeUnavailable(f"{path} has no floatenv_block_history: rebuild it (pip "
+                                    f"install --force-reinstall .)") from None
+        block_history.argtypes = [ctypes.c_void_p] * 4 + [ctypes.c_int] * 2 \
+            + [ctypes.c_void_p] * 2
+        block_history.restype = ctypes.c_int
         lib.floatenv_set_host(_host_callback)
         _lib = lib
         return lib
