@@ -182,6 +182,7 @@ class Simulation:
         #: step call; None (or ``sim.limits = None``): not checked
         self.limits = built.limits if built.limits is not None else resolve_limits(built)
         self._breaking: tuple | None = None  # (limits, MBL per line_names entry or None)
+        self._state_check: tuple | None = None  # the native check's inputs (_state_passes)
         block = self._sea_block(self.sea, self.ramp_time)
         self._write_sea(self.data, block)
         for term in self.terms:  # built in this sea: nothing to recompute
@@ -541,6 +542,8 @@ class Simulation:
         """Raise :class:`SimulationDiverged` if the state is non-finite or runs away (MuJoCo
         resets a data whose position, velocity or acceleration became non-finite, with a
         warning: that counts too)."""
+        if self._state_passes():
+            return
         d = self.data
         counts = [int(d.warning[w].number) for w in _BAD_STATE]
         if counts != self._bad_counts:
@@ -555,14 +558,49 @@ class Simulation:
         if self.limits is not None:
             self._check_limits()
 
+    def _state_passes(self) -> bool:
+        """The native fast path of :meth:`check_state`: True if the state passes every one
+        of its checks (False: let them run, and name what failed).  The line tensions are
+        not among its checks: with breaking loads declared it leaves the limits to
+        :meth:`_check_limits`."""
+        limits = self.limits
+        if self._state_check is None or self._state_check[0] is not limits \
+                or self._state_check[1] != self.max_excursion:
+            if limits is not None and self._line_breaking(limits) is not None:
+                points = None  # the lines' breaking loads: the whole check in Python
+            elif limits is None:
+                points = np.zeros((3, 0))
+            else:
+                points = np.asarray(limits.body_points, float).reshape(3, -1)
+            check = np.concatenate([
+                self.motion_point, self._ref_point, [self.max_excursion],
+                [0.0] * 6 if limits is None else
+                [limits._cos_max, limits.seabed_z, limits.deck_floor, *limits.up_body],
+                np.zeros(0) if points is None else points.ravel()])
+            n_points = -1 if limits is None else (-2 if points is None else points.shape[1])
+            n_keel = 0 if limits is None else limits.keel.shape[1]
+            self._state_check = (limits, self.max_excursion, check, check.ctypes.data,
+                                 n_points, n_keel)
+        _, _, _, address, n_points, n_keel = self._state_check
+        if n_points == -2:
+            return False
+        qpos, qvel, qacc = self._bad_counts
+        return native.load().floatenv_state_ok(
+            self.model._address, self.data._address, self.body_id, qpos, qvel, qacc, address,
+            n_points, n_keel) == 0
+
+    def _line_breaking(self, limits) -> np.ndarray | None:
+        """The breaking load of each :attr:`line_names` entry [N], None if none is declared."""
+        if self._breaking is None or self._breaking[0] is not limits:
+            mbl = limits.breaking_loads(self.line_names)
+            self._breaking = (limits, mbl if np.isfinite(mbl).any() else None)
+        return self._breaking[1]
+
     def _check_limits(self) -> None:
         """Raise :class:`LimitExceeded` if the state is beyond one of the model's limits
         (inclination, seabed, deck; line tensions only where breaking loads are declared)."""
         limits = self.limits
-        if self._breaking is None or self._breaking[0] is not limits:
-            mbl = limits.breaking_loads(self.line_names)
-            self._breaking = (limits, mbl if np.isfinite(mbl).any() else None)
-        mbl = self._breaking[1]
+        mbl = self._line_breaking(limits)
         tensions = None if mbl is None else self.line_tensions()
         b = self.body_id
         name, message = limits.check_pose(float(self.data.xpos[b, 2]), self.data.xmat[b, 6:9],

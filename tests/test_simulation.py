@@ -53,3 +53,42 @@ def test_settle_sinks_added_weight_by_its_hydrostatic_deflection(make_sim, name)
     assert np.allclose(start[[0, 1, 3, 4]], 0.0, atol=1e-9)
     sim.step(2000)
     assert np.allclose(sim.motions(), start, atol=1e-6 * abs(start[2]))
+
+
+@pytest.mark.parametrize("name", ["deepcwind_spar", "spar_heaveplate"])
+def test_native_state_check_passes_what_the_python_check_passes(name):
+    """check_state's native fast path passes a state exactly when the Python checks (which
+    name what failed) would: sound, non-finite, run away, heeled and grounded states."""
+    from floatenv.simulation import SimulationDiverged
+
+    sim = Simulation(build(name))
+    limits = sim.limits
+    depth = sim.built.depth
+
+    def python_passes() -> bool:
+        fast, sim._state_passes = sim._state_passes, lambda: False
+        try:
+            sim.check_state()
+        except SimulationDiverged:  # LimitExceeded too
+            return False
+        finally:
+            sim._state_passes = fast
+        return True
+
+    cases = {"sound": {}, "surge": {"surge": 0.3}, "run away": {"surge": 11.0 * max(depth, 1)},
+             "grounded": {"heave": -2.0 * depth}}
+    if limits is not None:
+        cases["heeled"] = {"pitch": 1.2 * limits.max_inclination}
+        cases["within"] = {"pitch": 0.8 * limits.max_inclination}
+    verdicts = {}
+    for case, offsets in [*cases.items(), ("nan", None)]:
+        sim.reset(offsets or {})
+        if offsets is None:
+            sim.data.qvel[0] = np.nan
+        sim._kinematics()
+        verdicts[case] = sim._state_passes()
+        assert verdicts[case] == python_passes(), case
+    assert verdicts["sound"] and verdicts["surge"] and not verdicts["nan"]
+    assert not verdicts["run away"] and not verdicts["grounded"]
+    assert limits is None or (verdicts["within"] and not verdicts["heeled"])
+    sim.close()

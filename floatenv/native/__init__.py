@@ -15,7 +15,9 @@ inside the plugin's passive-force callback:
 The library also reads a control step's block of physics steps back from MuJoCo's sensor
 history (``floatenv_block_history``: :meth:`Simulation.history
 <floatenv.simulation.Simulation.history>`), the same arithmetic as the numpy reference
-:func:`floatenv.simulation.histories` (``reference=True``), bit for bit.
+:func:`floatenv.simulation.histories` (``reference=True``), bit for bit, and passes a sound
+state after a step call (``floatenv_state_ok``, the fast path of
+:meth:`Simulation.check_state <floatenv.simulation.Simulation.check_state>`).
 
 There is no process-wide Python callback: compiling models, other simulations and other
 threads are unaffected, and a data that no Simulation owns (a raw copy of a Python-backend
@@ -88,13 +90,16 @@ def load() -> ctypes.CDLL:
         lib.floatenv_get_mode.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
         lib.floatenv_set_host.argtypes = [_HOST_FN]
         try:
-            block_history = lib.floatenv_block_history
-        except AttributeError:  # a library built from older sources
-            raise NativeUnavailable(f"{path} has no floatenv_block_history: rebuild it (pip "
-                                    f"install --force-reinstall .)") from None
+            block_history, state_ok = lib.floatenv_block_history, lib.floatenv_state_ok
+        except AttributeError as err:  # a library built from older sources
+            raise NativeUnavailable(f"{path} lacks {err}: rebuild it (pip install "
+                                    f"--force-reinstall .)") from None
         block_history.argtypes = [ctypes.c_void_p] * 4 + [ctypes.c_int] * 2 \
             + [ctypes.c_void_p] * 2
         block_history.restype = ctypes.c_int
+        state_ok.argtypes = [ctypes.c_void_p] * 2 + [ctypes.c_int] * 4 + [ctypes.c_void_p] \
+            + [ctypes.c_int] * 2
+        state_ok.restype = ctypes.c_int
         lib.floatenv_set_host(_host_callback)
         _lib = lib
         return lib
