@@ -332,14 +332,17 @@ def test_wind_heels_platform():
     assert pitch > 0.005 and math.isfinite(pitch)
 
 
-def test_bench_env_reports_ratio_to_hopper():
+@pytest.mark.parametrize("size", [{}, {"num_envs": 2, "threads": 1},
+                                  {"num_envs": 2, "threads": 1, "workers": 2}])
+def test_bench_env_reports_ratio_to_hopper(size):
     from floatenv.envs.bench import bench_env
 
     out = bench_env("floatenv/SparBallast-v0", seconds=0.6, rounds=1,
-                    env_kwargs={"scenario": fast_scenario()})
+                    env_kwargs={"scenario": fast_scenario()}, **size)
     for key in ("env_steps_per_s", "reference_steps_per_s", "ratio"):
         assert out[key] > 0
     assert out["ratio"] == pytest.approx(out["env_steps_per_s"] / out["reference_steps_per_s"])
+    assert out["workers"] == size.get("workers", 1) and out["substeps"] > 1
 
 
 def test_filtered_inclination_follows_the_steady_heel():

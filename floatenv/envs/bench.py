@@ -70,7 +70,7 @@ def bench_env(env_id: str, seconds: float = 6.0, rounds: int = 3,
             ours.append(rate(env, block, rng, state))
             theirs.append(_rate(ref, block, rng, {"resets": 0}))
     finally:
-        base = (env.envs[0] if workers == 1 else env._probe) if vector else env.unwrapped
+        base = env.template if vector else env.unwrapped
         info = {"control_dt_s": base.control_dt, "physics_dt_s": base.dt,
                 "substeps": base.substeps, "model": base.scenario.model,
                 "num_envs": num_envs, "threads": env.threads if vector else 1,
