@@ -252,7 +252,7 @@ class PlatformVectorEnv(RowAccess, VectorEnv):
             reasons[k] = self._rows[k].begin_step(self._twins[k - n].prior())
         running = [k for k in stepping + twins if reasons[k] is None]
         diverged = self._physics(running)
-        # the block histories of all rows in one pass (floatenv.simulation.histories)
+        # each row's block history (floatenv.simulation.histories: one native call a row)
         blocks = dict(zip(running, histories([self._rows[k].sim for k in running],
                                              self.envs[0].substeps), strict=True)) \
             if running else {}
