@@ -8,6 +8,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "rigid.h"
+
 namespace {
 
 // A history sensor's ring in d->history: [user, cursor, times(n), values(n × dim)], the
@@ -29,8 +31,10 @@ bool ReadRing(const mjModel* m, const mjData* d, int sensor, Ring* ring) {
   return true;
 }
 
-// q ⊗ conj(r) and its rotation vector, as floatenv/rigid.py rotation_vectors().
-void RotationVector(const mjtNum q[4], const mjtNum r[4], mjtNum out[3]) {
+// q ⊗ conj(r) and its rotation vector, as floatenv/rigid.py rotation_vectors() — written out
+// rather than rigid.h's RotationVector (mju_mulQuat, rigid.rotation_vector), whose products
+// sum in another order and would differ from the numpy reference in the last bits.
+void RowRotationVector(const mjtNum q[4], const mjtNum r[4], mjtNum out[3]) {
   mjtNum w = q[0] * r[0] + q[1] * r[1] + q[2] * r[2] + q[3] * r[3];
   mjtNum v[3] = {q[1] * r[0] - q[0] * r[1] - q[2] * r[3] + q[3] * r[2],
                  q[2] * r[0] - q[0] * r[2] + q[1] * r[3] - q[3] * r[1],
@@ -46,10 +50,10 @@ void RotationVector(const mjtNum q[4], const mjtNum r[4], mjtNum out[3]) {
 // v turned by the unit quaternion q: v + 2 w (u × v) + 2 u × (u × v), as rigid.quat_rotate().
 void QuatRotate(const mjtNum q[4], const mjtNum v[3], mjtNum out[3]) {
   const mjtNum* u = q + 1;
-  mjtNum t[3] = {2.0 * (u[1] * v[2] - u[2] * v[1]), 2.0 * (u[2] * v[0] - u[0] * v[2]),
-                 2.0 * (u[0] * v[1] - u[1] * v[0])};
-  mjtNum c[3] = {u[1] * t[2] - u[2] * t[1], u[2] * t[0] - u[0] * t[2],
-                 u[0] * t[1] - u[1] * t[0]};
+  mjtNum t[3], c[3];
+  floatenv::Cross3(u, v, t);
+  for (mjtNum& x : t) x *= 2.0;
+  floatenv::Cross3(u, t, c);
   for (int i = 0; i < 3; i++) out[i] = v[i] + q[0] * t[i] + c[i];
 }
 
@@ -85,7 +89,7 @@ extern "C" FLOATENV_API int floatenv_block_history(const mjModel* m, const mjDat
     mjtNum turned[3];
     QuatRotate(quat.values + 4 * row, frame, turned);
     for (int k = 0; k < 3; k++) o[1 + k] = p[k] + turned[k] - frame[3 + k];
-    RotationVector(quat.values + 4 * row, frame + 6, o + 4);
+    RowRotationVector(quat.values + 4 * row, frame + 6, o + 4);
     for (int k = 0; k < n_lines; k++) {
       const int t = tendons[k];
       mjtNum stretch = lines[k].values[row] - m->tendon_lengthspring[2 * t + 1];
